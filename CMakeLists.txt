@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+project(turgor VERSION 0.1.0
+  DESCRIPTION "Header-only SPH-DEM simulation of drying plant cells and tissues"
+  LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TURGOR_IS_TOP_LEVEL ON)
+else()
+  set(TURGOR_IS_TOP_LEVEL OFF)
+endif()
+
+option(TURGOR_BUILD_TESTS "Build the turgor test suite" ${TURGOR_IS_TOP_LEVEL})
+option(TURGOR_BUILD_EXAMPLES "Build the turgor example programs" ${TURGOR_IS_TOP_LEVEL})
+option(TURGOR_BUILD_BENCHMARKS "Build the turgor microbenchmarks" ${TURGOR_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The library: header-only, so an INTERFACE target. Nothing here sets warnings, sanitizers
+# or -march: those belong to the project's own test/bench/example targets (cmake/TurgorWarnings.cmake).
+add_library(turgor INTERFACE)
+add_library(turgor::turgor ALIAS turgor)
+target_compile_features(turgor INTERFACE cxx_std_20)
+target_include_directories(turgor INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(turgor INTERFACE Eigen3::Eigen)
+
+# Package export: find_package(turgor CONFIG REQUIRED) from an install prefix or the build tree.
+set(TURGOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/turgor)
+install(TARGETS turgor EXPORT turgorTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT turgorTargets NAMESPACE turgor:: DESTINATION ${TURGOR_CMAKE_DIR})
+configure_package_config_file(cmake/turgorConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/turgorConfig.cmake INSTALL_DESTINATION ${TURGOR_CMAKE_DIR})
+# ARCH_INDEPENDENT: a header-only package fits 32- and 64-bit consumers alike.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/turgorConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/turgorConfig.cmake ${PROJECT_BINARY_DIR}/turgorConfigVersion.cmake
+  DESTINATION ${TURGOR_CMAKE_DIR})
+export(EXPORT turgorTargets NAMESPACE turgor:: FILE ${PROJECT_BINARY_DIR}/turgorTargets.cmake)
+
+if(TURGOR_BUILD_TESTS OR TURGOR_BUILD_EXAMPLES OR TURGOR_BUILD_BENCHMARKS)
+  include(cmake/TurgorWarnings.cmake)
+endif()
+
+if(TURGOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TURGOR_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(TURGOR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

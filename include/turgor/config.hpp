@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// Every turgor macro lives here, prefixed TURGOR_.
+#include <cstdio>
+#include <cstdlib>
+
+#define TURGOR_VERSION_MAJOR 0
+#define TURGOR_VERSION_MINOR 1
+#define TURGOR_VERSION_PATCH 0
+
+/// Hot-path invariant check. Off unless TURGOR_ENABLE_ASSERTS is defined (tests define it);
+/// a user may define TURGOR_ASSERT before including turgor to route failures elsewhere.
+#ifndef TURGOR_ASSERT
+#ifdef TURGOR_ENABLE_ASSERTS
+#define TURGOR_ASSERT(cond)                                                              \
+  do {                                                                                   \
+    if (!(cond)) {                                                                       \
+      std::fprintf(stderr, "turgor assertion failed: %s (%s:%d)\n", #cond, __FILE__,     \
+                   __LINE__);                                                            \
+      std::abort();                                                                      \
+    }                                                                                    \
+  } while (false)
+#else
+#define TURGOR_ASSERT(cond) ((void)0)
+#endif
+#endif

@@ -1,0 +1,53 @@
+#include "turgor/integrators/leapfrog.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "turgor/integrators/concepts.hpp"
+
+namespace {
+/// x'' = -omega^2 x.
+struct Oscillator {
+  double x = 1.0, v = 0.0, a = 0.0, omega = 2.0;
+  void compute_rates() { a = -omega * omega * x; }
+  void kick(double dt) { v += dt * a; }
+  void drift(double dt) { x += dt * v; }
+};
+struct NotASystem {
+  void kick(double) {}
+};
+double error_at(double dt, double t_end) {
+  Oscillator o;
+  o.compute_rates();
+  const int n = static_cast<int>(std::lround(t_end / dt));
+  for (int i = 0; i < n; ++i) turgor::Leapfrog{}.step(o, dt);
+  return std::abs(o.x - std::cos(o.omega * t_end)) + std::abs(o.v + o.omega * std::sin(o.omega * t_end));
+}
+}  // namespace
+
+static_assert(turgor::KickDriftSystem<Oscillator>);
+static_assert(!turgor::KickDriftSystem<NotASystem>);
+static_assert(turgor::Integrator<turgor::Leapfrog, Oscillator>);
+
+TEST_CASE("leapfrog is second order on a harmonic oscillator") {
+  const double t = 5.0;
+  const double e1 = error_at(0.01, t), e2 = error_at(0.005, t), e3 = error_at(0.0025, t);
+  const double order1 = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
+  MESSAGE("observed orders " << order1 << ", " << order2);
+  CHECK(order1 == doctest::Approx(2.0).epsilon(0.05));
+  CHECK(order2 == doctest::Approx(2.0).epsilon(0.05));
+}
+
+TEST_CASE("leapfrog keeps the oscillator energy bounded over many periods") {
+  Oscillator o;
+  o.compute_rates();
+  double emax = 0, emin = 1e9;
+  for (int i = 0; i < 200000; ++i) {
+    turgor::Leapfrog{}.step(o, 0.05);
+    const double e = 0.5 * o.v * o.v + 0.5 * o.omega * o.omega * o.x * o.x;
+    emax = std::max(emax, e);
+    emin = std::min(emin, e);
+  }
+  CHECK((emax - emin) / 2.0 < 0.01);  // E0 = 2; relative oscillation O((omega dt)^2)
+}
