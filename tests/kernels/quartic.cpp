@@ -1,0 +1,137 @@
+#include "turgor/kernels/quartic.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <iomanip>
+
+#include "conformance.hpp"
+
+// The quartic dips below zero and rises again in its outer shell, so the generic shape checks
+// are relaxed: dW/dr <= 0 only up to r/h = 1.8, and no sign requirement on W.
+template <>
+struct turgor::test::KernelConformanceTraits<turgor::QuarticKernel> {
+  static constexpr double monotone_until = 1.8;
+  static constexpr bool non_negative = false;
+};
+
+TEST_CASE_TEMPLATE_INVOKE(kernel_conformance, turgor::QuarticKernel);
+
+namespace {
+
+using turgor::QuarticKernel;
+
+// Bisection for a sign change of g on [a, b]; returns the midpoint of the final bracket.
+template <class G>
+double bisect(G&& g, double a, double b) {
+  double ga = g(a);
+  REQUIRE(ga * g(b) < 0.0);
+  for (int it = 0; it < 200 && b - a > 1e-15; ++it) {
+    const double m = 0.5 * (a + b);
+    const double gm = g(m);
+    if ((gm < 0.0) == (ga < 0.0)) {
+      a = m;
+      ga = gm;
+    } else {
+      b = m;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Polynomial of Liu & Liu (2003) in its expanded textbook form, h = 1.
+double textbook_value(double q) {
+  if (q >= 2.0) return 0.0;
+  return 15.0 / (7.0 * turgor::pi) *
+         (2.0 / 3.0 - 9.0 / 8.0 * q * q + 19.0 / 24.0 * q * q * q - 5.0 / 32.0 * q * q * q * q);
+}
+double textbook_derivative(double q) {
+  if (q >= 2.0) return 0.0;
+  return 15.0 / (7.0 * turgor::pi) * (-9.0 / 4.0 * q + 19.0 / 8.0 * q * q - 5.0 / 8.0 * q * q * q);
+}
+
+}  // namespace
+
+TEST_CASE("quartic: matches the expanded Liu & Liu polynomial") {
+  const QuarticKernel k{};
+  const double w0 = k.value(0.0, 1.0);
+  CHECK(w0 == doctest::Approx(10.0 / (7.0 * turgor::pi)).epsilon(1e-15));
+  for (int i = 0; i <= 4000; ++i) {
+    const double q = 2.2 * i / 4000.0;
+    INFO("q = " << q);
+    // The expanded form cancels near q = 2, so compare with an absolute tolerance on W's scale.
+    CHECK(std::abs(k.value(q, 1.0) - textbook_value(q)) < 1e-14 * w0);
+    CHECK(std::abs(k.derivative(q, 1.0) - textbook_derivative(q)) < 1e-14 * w0);
+    for (const double h : {1.0e-3, 0.5}) {
+      CHECK(std::abs(k.value(q * h, h) - textbook_value(q) / (h * h)) < 1e-14 * w0 / (h * h));
+    }
+  }
+}
+
+TEST_CASE("quartic: negative tail between R0 = (8 + 4 sqrt 19)/15 and 2") {
+  const QuarticKernel k{};
+  const double h = 1.0;
+  const double w0 = k.value(0.0, h);
+  auto w = [&](double q) { return k.value(q * h, h); };
+
+  const double root = bisect(w, 1.6, 1.8);
+  MESSAGE("quartic kernel: W changes sign at r/h = " << std::setprecision(17) << root);
+  CHECK(root == doctest::Approx((8.0 + 4.0 * std::sqrt(19.0)) / 15.0).epsilon(1e-13));
+  CHECK(root == doctest::Approx(QuarticKernel::negative_tail_start).epsilon(1e-13));
+  CHECK(root > 1.69);
+  CHECK(root < 1.70);
+
+  // Sign change at the root, positive inside it, negative all the way to the edge.
+  CHECK(w(root * (1.0 - 1e-7)) > 0.0);
+  CHECK(w(root * (1.0 + 1e-7)) < 0.0);
+  for (int i = 0; i <= 10000; ++i) {
+    const double q_in = (root - 1e-6) * i / 10000.0;
+    const double q_out = root + 1e-6 + (2.0 - 1e-9 - root - 1e-6) * i / 10000.0;
+    INFO("q_in = " << q_in << ", q_out = " << q_out);
+    CHECK(w(q_in) > 0.0);
+    CHECK(w(q_out) < 0.0);
+  }
+
+  // The dip is shallow: golden-section search for the minimum on [1.7, 1.99].
+  double a = 1.7;
+  double b = 1.99;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 200 && b - a > 1e-12; ++it) {
+    const double c = b - g * (b - a);
+    const double d = a + g * (b - a);
+    if (w(c) < w(d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  const double q_min = 0.5 * (a + b);
+  const double w_min = w(q_min);
+  MESSAGE("quartic kernel: minimum W = " << w_min << " at r/h = " << q_min
+                                         << ", |W_min|/W(0) = " << std::abs(w_min) / w0);
+  CHECK(q_min == doctest::Approx(1.8).epsilon(1e-6));
+  CHECK(w_min == doctest::Approx(-19.0 / 12000.0 * 15.0 / (7.0 * turgor::pi)).epsilon(1e-10));
+  CHECK(std::abs(w_min) / w0 == doctest::Approx(19.0 / 8000.0).epsilon(1e-10));
+  CHECK(std::abs(w_min) < 2.5e-3 * w0);
+}
+
+TEST_CASE("quartic: dW/dr is positive between r/h = 1.8 and 2") {
+  const QuarticKernel k{};
+  for (const double h : {1.0e-3, 1.0}) {
+    auto dw = [&](double q) { return k.derivative(q * h, h); };
+    const double root = bisect(dw, 1.7, 1.95);
+    MESSAGE("quartic kernel: dW/dr changes sign at r/h = " << std::setprecision(17) << root
+                                                           << " (h = " << h << ")");
+    CHECK(root == doctest::Approx(1.8).epsilon(1e-13));
+    CHECK(root == doctest::Approx(QuarticKernel::rising_tail_start).epsilon(1e-13));
+    for (int i = 1; i < 10000; ++i) {
+      const double q_falling = (1.8 - 1e-6) * i / 10000.0;
+      const double q_rising = 1.8 + 1e-6 + (0.2 - 2e-6) * i / 10000.0;
+      INFO("q_falling = " << q_falling << ", q_rising = " << q_rising);
+      CHECK(dw(q_falling) < 0.0);
+      CHECK(dw(q_rising) > 0.0);
+    }
+    // A double root at the edge: W and dW/dr both reach 0 at r = 2h.
+    CHECK(std::abs(dw(2.0 - 1e-8)) < 1e-7 * k.value(0.0, h) / h);
+  }
+}
