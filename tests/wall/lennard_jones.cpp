@@ -36,9 +36,15 @@ TEST_CASE("attraction continues the 8-4 law beyond ra up to rc, joining repulsio
   const turgor::LennardJonesRepulsion rep(f0, ra);
   CHECK(a.factor(ra * ra * 0.9) == 0.0);
   CHECK(a.factor(rc * rc * 1.01) == 0.0);
-  // strongest pull at r = 2^(1/4) ra with |F| = f0 / (4 r)
-  const double rmin = std::pow(2.0, 0.25) * ra;
-  CHECK(a.factor(rmin * rmin) * rmin == doctest::Approx(-f0 / (4.0 * rmin)));
+  // the untapered 8-4 tail times (1 - u^2)^2
+  for (double r : {1.1 * ra, std::pow(2.0, 0.25) * ra, 2.5 * ra}) {
+    const double u = (r - ra) / (rc - ra);
+    const double tail = f0 * (std::pow(ra / r, 8) - std::pow(ra / r, 4)) / (r * r);
+    CHECK(a.factor(r * r) == doctest::Approx(tail * (1 - u * u) * (1 - u * u)));
+  }
+  // the force vanishes continuously at the cutoff (no jump for a particle crossing rc)
+  const double below = rc * (1.0 - 1e-6);
+  CHECK(std::abs(a.factor(below * below) * below) < 1e-9 * f0 / ra);
   for (double r : {1.2 * ra, 2.0 * ra, 2.9 * ra}) CHECK(a.factor(r * r) < 0.0);
   const double e = 1e-9 * ra;
   CHECK(std::abs(rep.factor((ra - e) * (ra - e)) - a.factor((ra + e) * (ra + e))) < 1e-6 * f0 / (ra * ra));

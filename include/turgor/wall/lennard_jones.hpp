@@ -6,10 +6,13 @@
 ///   f = f0 [ (r0/r)^8 - (r0/r)^4 ] / r^2,   F_i = f x_ij   (x_ij = x_i - x_j)
 /// and 0 beyond. f0 the contact strength [N m], r0 the contact length [m]. f >= 0.
 ///
-/// Attraction (DESIGN.md §5.6, decided here): the same 8-4 law continued beyond its zero,
-///   f = f0a [ (ra/r)^8 - (ra/r)^4 ] / r^2   for ra < r < rc,  0 otherwise,
-/// which is negative (pulling i toward j), zero at ra and smallest at r = 2^(1/4) ra where the
-/// force is -f0a / (4 r). With ra = r0 the repulsion and attraction join continuously.
+/// Attraction (DESIGN.md §5.6, decided here): the same 8-4 law continued beyond its zero and
+/// tapered to zero at the cutoff,
+///   f = f0a [ (ra/r)^8 - (ra/r)^4 ] / r^2 * (1 - u^2)^2,   u = (r - ra)/(rc - ra),
+/// for ra < r < rc and 0 otherwise. It is negative (pulling i toward j) and zero at ra, so with
+/// ra = r0 it joins the repulsion continuously; the taper makes the force vanish smoothly at
+/// rc. Without it the 8-4 tail is cut at a finite value (at rc = 2 ra, 23 % of its peak): a
+/// force jump that feeds energy into particles crossing rc and makes the leapfrog first order.
 /// Both laws are central, so they conserve linear and angular momentum.
 #include <cmath>
 
@@ -65,7 +68,9 @@ class LennardJonesAttraction {
   /// f (<= 0) such that the force on i is f x_ij; 0 outside (ra, rc).
   [[nodiscard]] double factor(double r2) const noexcept {
     if (r2 <= ra_ * ra_ || r2 >= rc_ * rc_) return 0.0;
-    return f0_ * detail::lj84(ra_, r2);
+    const double u = (std::sqrt(r2) - ra_) / (rc_ - ra_);
+    const double taper = (1.0 - u * u) * (1.0 - u * u);
+    return f0_ * detail::lj84(ra_, r2) * taper;
   }
   [[nodiscard]] double range() const noexcept { return rc_; }
   [[nodiscard]] double strength() const noexcept { return f0_; }
