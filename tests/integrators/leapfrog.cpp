@@ -9,34 +9,68 @@
 namespace {
 /// x'' = -omega^2 x.
 struct Oscillator {
-  double x = 1.0, v = 0.0, a = 0.0, omega = 2.0;
+  double x = 1.0, v = 0.0, a = 0.0, omega = 2.0, stored = 0.0;
   void compute_rates() { a = -omega * omega * x; }
   void kick(double dt) { v += dt * a; }
   void drift(double dt) { x += dt * v; }
+  void store_rates() { stored = a; }
+  void kick_rate_change(double dt) { v += dt * (a - stored); }
+};
+/// x'' = -omega^2 x - c x': a velocity-dependent rate, like SPH viscosity and continuity.
+struct DampedOscillator : Oscillator {
+  double c = 0.5;
+  void compute_rates() { a = -omega * omega * x - c * v; }
 };
 struct NotASystem {
   void kick(double) {}
 };
+template <class Integrator>
 double error_at(double dt, double t_end) {
   Oscillator o;
   o.compute_rates();
   const int n = static_cast<int>(std::lround(t_end / dt));
-  for (int i = 0; i < n; ++i) turgor::Leapfrog{}.step(o, dt);
+  for (int i = 0; i < n; ++i) Integrator{}.step(o, dt);
   return std::abs(o.x - std::cos(o.omega * t_end)) + std::abs(o.v + o.omega * std::sin(o.omega * t_end));
+}
+/// Error of the damped oscillator against its closed form (underdamped).
+template <class Integrator>
+double damped_error_at(double dt, double t_end) {
+  DampedOscillator o;
+  o.compute_rates();
+  const int n = static_cast<int>(std::lround(t_end / dt));
+  for (int i = 0; i < n; ++i) Integrator{}.step(o, dt);
+  const double g = 0.5 * o.c, w = std::sqrt(o.omega * o.omega - g * g);
+  const double x = std::exp(-g * t_end) * (std::cos(w * t_end) + g / w * std::sin(w * t_end));
+  return std::abs(o.x - x);
 }
 }  // namespace
 
 static_assert(turgor::KickDriftSystem<Oscillator>);
 static_assert(!turgor::KickDriftSystem<NotASystem>);
 static_assert(turgor::Integrator<turgor::Leapfrog, Oscillator>);
+static_assert(turgor::PredictableSystem<Oscillator>);
+static_assert(!turgor::PredictableSystem<NotASystem>);
 
-TEST_CASE("leapfrog is second order on a harmonic oscillator") {
+TEST_CASE_TEMPLATE("both leapfrogs are second order on a harmonic oscillator", I, turgor::Leapfrog,
+                   turgor::PredictorLeapfrog) {
   const double t = 5.0;
-  const double e1 = error_at(0.01, t), e2 = error_at(0.005, t), e3 = error_at(0.0025, t);
+  const double e1 = error_at<I>(0.01, t), e2 = error_at<I>(0.005, t), e3 = error_at<I>(0.0025, t);
   const double order1 = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
-  MESSAGE("observed orders " << order1 << ", " << order2);
+  MESSAGE(I::name << ": observed orders " << order1 << ", " << order2);
   CHECK(order1 == doctest::Approx(2.0).epsilon(0.05));
   CHECK(order2 == doctest::Approx(2.0).epsilon(0.05));
+}
+
+TEST_CASE("with a velocity-dependent force the plain leapfrog drops to first order, the predictor keeps second") {
+  const double t = 5.0;
+  const auto order = [&](auto integrator) {
+    using I = decltype(integrator);
+    return std::log2(damped_error_at<I>(0.005, t) / damped_error_at<I>(0.0025, t));
+  };
+  const double plain = order(turgor::Leapfrog{}), predicted = order(turgor::PredictorLeapfrog{});
+  MESSAGE("damped oscillator: leapfrog order " << plain << ", predictor leapfrog order " << predicted);
+  CHECK(plain == doctest::Approx(1.0).epsilon(0.1));
+  CHECK(predicted == doctest::Approx(2.0).epsilon(0.05));
 }
 
 TEST_CASE("leapfrog keeps the oscillator energy bounded over many periods") {

@@ -17,6 +17,14 @@ concept KickDriftSystem = requires(S& s, double dt) {
   s.drift(dt);
 };
 
+/// A system whose end-of-step rates can be evaluated at predicted values: it stores the
+/// current rates and later kicks by the difference between the new and the stored rates.
+template <class S>
+concept PredictableSystem = KickDriftSystem<S> && requires(S& s, double dt) {
+  s.store_rates();
+  s.kick_rate_change(dt);
+};
+
 /// An integrator advances a KickDriftSystem by one step of size dt. It assumes the rates of
 /// the current state are already computed and leaves them computed for the new state.
 template <class I, class S>

@@ -1,13 +1,21 @@
 #pragma once
 /// \file
-/// Leapfrog in kick-drift-kick form (velocity Verlet):
+/// Leapfrog integrators in kick-drift-kick form (velocity Verlet):
 ///
 ///   v_{n+1/2} = v_n + dt/2 a_n,  x_{n+1} = x_n + dt v_{n+1/2},  a_{n+1} = a(x_{n+1}, ...),
 ///   v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}.
 ///
-/// First-order fields (density, mass) are half-kicked like the velocity. Rates that depend on
-/// velocity (viscosity, dashpot, continuity) are evaluated with v_{n+1/2}; the scheme is
-/// second order for position-only forces and symplectic for conservative ones.
+/// First-order fields (density, mass) are half-kicked like the velocity.
+///
+/// `Leapfrog` evaluates a_{n+1} with v_{n+1/2} and rho_{n+1/2}: second order (and symplectic)
+/// for position-only forces, but only first order when rates depend on velocity or density,
+/// as SPH's continuity equation does (measured on the undamped cell: order 0.93-1.2).
+///
+/// `PredictorLeapfrog` is the same update with a_{n+1} evaluated at the predicted
+/// v* = v_{n+1/2} + dt/2 a_n and rho* = rho_{n+1/2} + dt/2 rho'_n, which are second-order
+/// accurate at t_{n+1}; the final kick then adds dt/2 (a_{n+1} - a_n), so
+/// v_{n+1} = v_{n+1/2} + dt/2 a_{n+1} as above. It costs one extra pass over the rate arrays
+/// and restores second order on the full cell (tests/cell/conservation.cpp).
 #include "turgor/integrators/concepts.hpp"
 
 namespace turgor {
@@ -20,6 +28,19 @@ struct Leapfrog {
     system.drift(dt);
     system.compute_rates();
     system.kick(0.5 * dt);
+  }
+};
+
+struct PredictorLeapfrog {
+  static constexpr const char* name = "predictor_leapfrog";
+  template <PredictableSystem S>
+  void step(S& system, double dt) const {
+    system.kick(0.5 * dt);
+    system.drift(dt);
+    system.kick(0.5 * dt);  // predictor: values at t_{n+1} from the old rates
+    system.store_rates();
+    system.compute_rates();
+    system.kick_rate_change(0.5 * dt);  // corrector: replace the old rates by the new
   }
 };
 
