@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+
+add_executable(single_cell single_cell/main.cpp)
+target_link_libraries(single_cell PRIVATE turgor::turgor CLI11::CLI11)
+turgor_set_warnings(single_cell)

@@ -1,0 +1,205 @@
+// single_cell: one apple cell, relaxed fresh, then dried to X/X0 = 0.8, 0.6, 0.4, 0.3.
+//
+// Each dried state starts from the previous equilibrium (DESIGN.md "Drying"): the fluid and
+// wall masses are set for the state, the drying method imposes turgor, osmotic potential and
+// permeability, and the cell relaxes again. The table on stdout and DIR/single_cell.csv have
+// one row per state, fresh first; DIR/single_cell_<x>.vtp are ParaView snapshots.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <turgor/turgor.hpp>
+
+namespace {
+
+struct Row {
+  double x = 1.0;
+  turgor::geometry::ShapeMetrics shape{};
+  double mean_pressure = 0.0, imposed_turgor = 0.0, fluid_mass_ratio = 1.0, density_error = 0.0;
+  double laplace_ratio = NAN, dt = 0.0, height = 0.0, seconds = 0.0;
+  std::size_t steps = 0, escaped = 0;
+  bool converged = false;
+  std::string limiting;
+};
+
+template <class CellT>
+Row measure(const CellT& cell, double x, std::size_t steps, bool converged, double dt,
+            double seconds, double fresh_mass) {
+  Row r;
+  r.x = x;
+  r.shape = cell.shape();
+  r.mean_pressure = cell.mean_pressure();
+  r.imposed_turgor = cell.state().turgor;
+  r.fluid_mass_ratio = fresh_mass > 0.0 ? cell.total_fluid_mass() / fresh_mass : 1.0;
+  r.density_error = cell.density_error();
+  // Young-Laplace: mean wall tension against P R Z with R the equivalent radius.
+  const double load = r.mean_pressure * 0.5 * r.shape.feret_diameter * cell.height();
+  if (std::abs(r.mean_pressure) > 1e-3 * cell.parameters().turgor)
+    r.laplace_ratio = cell.mean_wall_tension() / load;
+  r.dt = dt;
+  r.height = cell.height();
+  r.steps = steps;
+  r.converged = converged;
+  r.escaped = cell.escaped_fluid_count();
+  r.seconds = seconds;
+  r.limiting = std::string(cell.time_step_limits().limiting());
+  return r;
+}
+
+template <class CellT>
+void write_snapshot(const CellT& cell, const std::filesystem::path& path, double x) {
+  turgor::io::PolyData pd;
+  const auto& f = cell.fluid();
+  const auto& w = cell.wall();
+  const std::size_t nf = f.size(), nw = w.size();
+  std::vector<std::int32_t> kind;
+  std::vector<double> pressure, density, mass;
+  for (std::size_t i = 0; i < nf; ++i) {
+    pd.points.push_back(f.position[i]);
+    kind.push_back(0);
+    pressure.push_back(f.pressure[i]);
+    density.push_back(f.density[i]);
+    mass.push_back(f.mass[i]);
+  }
+  std::vector<std::int32_t> outline;
+  for (std::size_t k = 0; k < nw; ++k) {
+    outline.push_back(static_cast<std::int32_t>(pd.points.size()));
+    pd.points.push_back(w.position[k]);
+    kind.push_back(1);
+    pressure.push_back(0.0);
+    density.push_back(0.0);
+    mass.push_back(w.mass);
+  }
+  outline.push_back(outline.front());
+  for (std::size_t k = 0; k < nw; ++k) {
+    pd.points.push_back(w.virtual_position[k]);
+    kind.push_back(2);
+    pressure.push_back(0.0);
+    density.push_back(0.0);
+    mass.push_back(0.0);
+  }
+  pd.point_ints.emplace_back("kind", kind);  // 0 fluid, 1 wall, 2 virtual
+  pd.point_scalars.emplace_back("pressure_Pa", pressure);
+  pd.point_scalars.emplace_back("density_kg_m3", density);
+  pd.point_scalars.emplace_back("mass_kg", mass);
+  pd.polylines.push_back(outline);
+  pd.field_data.emplace_back("x_over_x0", std::vector<double>{x});
+  turgor::io::write_vtp(path, pd);
+}
+
+std::string state_tag(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
+template <class Method>
+int run(const Method& method, int wall_particles, const std::filesystem::path& out,
+        std::size_t max_steps) {
+  using clock = std::chrono::steady_clock;
+  turgor::Cell cell(turgor::materials::apple(wall_particles));
+  std::filesystem::create_directories(out);
+  std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n",
+               cell.fluid().size(), cell.wall().size(), std::string(Method::name).c_str());
+
+  const std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
+  std::vector<Row> rows;
+  bool all_converged = true;
+  for (double x : states) {
+    turgor::RelaxationSettings settings;
+    settings.max_steps = max_steps;
+    const auto t0 = clock::now();
+    settings.observer = [&](const turgor::RelaxationProgress& p) {
+      if (p.steps % 10000 != 0) return;
+      std::fprintf(stderr, "  X/X0 = %.2f  step %7zu  dt %.2f ns  area drift %.2e  KE %.2e\n", x,
+                   p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy);
+    };
+    if (x < 1.0) turgor::prepare_dried_state(cell, x, method);
+    std::size_t steps = 0;
+    bool converged = true;
+    double dt = 0.0;
+    try {
+      const turgor::RelaxationReport rep = turgor::relax(cell, settings);
+      steps = rep.steps;
+      dt = rep.dt;
+    } catch (const turgor::ConvergenceError& e) {
+      std::fprintf(stderr, "  %s\n", e.what());
+      steps = e.steps();
+      converged = false;
+      dt = cell.time_step_limits().stable();
+    }
+    all_converged = all_converged && converged;
+    if (x == 1.0) cell.set_fresh_reference();
+    const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+    rows.push_back(measure(cell, x, steps, converged, dt, secs, cell.fresh().fluid_mass));
+    write_snapshot(cell, out / ("single_cell_" + state_tag(x) + ".vtp"), x);
+  }
+
+  const Row& f = rows.front();
+  turgor::io::CsvTable table({"x_over_x0", "area_um2", "perimeter_um", "feret_um", "roundness",
+                              "elongation", "compactness", "turgor_kpa", "steps", "solidity",
+                              "concave_vertices", "imposed_turgor_kpa", "fluid_mass_ratio",
+                              "density_error", "laplace_ratio", "dt_ns", "converged", "A_A0",
+                              "P_P0", "D_D0", "R_R0", "height_um", "escaped_fluid",
+                              "dt_limit", "wall_seconds"});
+  std::printf("%6s %10s %9s %8s %7s %6s %6s %9s %7s %8s %6s %6s %6s %6s %5s\n", "X/X0", "A[um2]",
+              "P[um]", "D[um]", "R", "EL", "C", "P[kPa]", "steps", "solidity", "A/A0",
+              "P/P0", "D/D0", "R/R0", "conv");
+  for (const Row& r : rows) {
+    const auto& s = r.shape;
+    std::optional<double> laplace;
+    if (std::isfinite(r.laplace_ratio)) laplace = r.laplace_ratio;
+    table.add_row({r.x, s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
+                   s.elongation, s.compactness, r.mean_pressure * 1e-3, r.steps, s.solidity,
+                   s.concave_vertices, r.imposed_turgor * 1e-3, r.fluid_mass_ratio,
+                   r.density_error, laplace, r.dt * 1e9, r.converged, s.area / f.shape.area,
+                   s.perimeter / f.shape.perimeter, s.feret_diameter / f.shape.feret_diameter,
+                   s.roundness / f.shape.roundness, r.height * 1e6, r.escaped, r.limiting,
+                   r.seconds});
+    std::printf("%6.2f %10.1f %9.2f %8.2f %7.4f %6.3f %6.3f %9.2f %7zu %8.4f %6.3f %6.3f %6.3f %6.3f %5s\n",
+                r.x, s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
+                s.elongation, s.compactness, r.mean_pressure * 1e-3, r.steps, s.solidity,
+                s.area / f.shape.area, s.perimeter / f.shape.perimeter,
+                s.feret_diameter / f.shape.feret_diameter, s.roundness / f.shape.roundness,
+                r.converged ? "yes" : "no");
+  }
+  table.write(out / "single_cell.csv");
+  std::fprintf(stderr, "single_cell: wrote %s\n", (out / "single_cell.csv").c_str());
+  return all_converged ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"One apple cell relaxed fresh and dried to X/X0 = 0.8, 0.6, 0.4, 0.3"};
+  std::string method = "fixed_mass";
+  std::string out = "single_cell_out";
+  int wall_particles = 96;
+  std::size_t max_steps = 400000;
+  app.add_option("--method", method, "drying method")
+      ->check(CLI::IsMember({"osmotic", "fixed_mass"}))
+      ->capture_default_str();
+  app.add_option("--out", out, "output directory")->capture_default_str();
+  app.add_option("--wall-particles", wall_particles, "wall particles per cell (>= 12)")
+      ->check(CLI::Range(12, 100000))
+      ->capture_default_str();
+  app.add_option("--max-steps", max_steps, "step cap per state")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (method == "osmotic") return run(turgor::OsmoticDrying{}, wall_particles, out, max_steps);
+    return run(turgor::FixedMassDrying{}, wall_particles, out, max_steps);
+  } catch (const turgor::Error& e) {
+    std::fprintf(stderr, "single_cell: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "single_cell: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,584 @@
+#pragma once
+/// \file
+/// One plant cell: SPH fluid (protoplasm) inside a closed DEM wall, composed from policies.
+///
+/// `BasicCell<Policies>` owns the particle state (structure of arrays) and evaluates the rates
+/// of A.1-A.20 in one pass over a neighbour list built per step; the integrator
+/// (`Policies::Integrator`) only sequences kick / drift / compute_rates. A policy whose
+/// `enabled` is false (NoBending, NoContraction, NoMassTransfer, NoAttraction) is removed at
+/// compile time by `if constexpr`, so a scene pays only for the terms it models.
+///
+/// Particle kinds: fluid [0, n_f), wall [0, n_w) on a closed counter-clockwise chain, and n_w
+/// zero-mass virtual particles at the segment midpoints that repel fluid (their reaction is
+/// split half and half onto the two wall particles of the segment).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "turgor/cell/parameters.hpp"
+#include "turgor/cell/setup.hpp"
+#include "turgor/cell/state.hpp"
+#include "turgor/cell/time_step.hpp"
+#include "turgor/core/error.hpp"
+#include "turgor/core/types.hpp"
+#include "turgor/fluid/height.hpp"
+#include "turgor/fluid/smoothing_length.hpp"
+#include "turgor/fluid/sph.hpp"
+#include "turgor/fluid/tait.hpp"
+#include "turgor/geometry/polygon.hpp"
+#include "turgor/integrators/leapfrog.hpp"
+#include "turgor/kernels/quartic.hpp"
+#include "turgor/neighbors/cell_list.hpp"
+#include "turgor/transfer/osmotic.hpp"
+#include "turgor/wall/bending.hpp"
+#include "turgor/wall/contraction.hpp"
+#include "turgor/wall/dashpot.hpp"
+#include "turgor/wall/lennard_jones.hpp"
+#include "turgor/wall/neo_hookean.hpp"
+
+namespace turgor {
+
+/// The paper's model (A.1-A.20): quartic kernel, Tait fluid, A.17 height, osmosis, bending,
+/// contraction and fluid-wall attraction, kick-drift-kick leapfrog.
+struct DefaultCellPolicies {
+  using Kernel = QuarticKernel;
+  using EquationOfState = TaitEquationOfState;
+  using Height = WallIncompressibleHeight;
+  using MassTransfer = OsmoticMassTransfer;
+  using Bending = TangentBending;
+  using Contraction = LinearContraction;
+  using Attraction = LennardJonesAttraction;
+  using Integrator = Leapfrog;
+  using Neighbors = CellList;
+};
+
+/// Structure-of-arrays fluid state.
+struct FluidParticles {
+  std::vector<Vec2> position, velocity, acceleration;  ///< [m], [m/s], [m/s^2]
+  std::vector<double> density, density_rate;           ///< rho [kg/m^3], d rho/dt
+  std::vector<double> mass, mass_rate;                 ///< m [kg], dm/dt [kg/s]
+  std::vector<double> pressure;                        ///< P [Pa] at the last rate evaluation
+  [[nodiscard]] std::size_t size() const noexcept { return position.size(); }
+};
+
+/// Structure-of-arrays wall state (all wall particles share one mass).
+struct WallParticles {
+  std::vector<Vec2> position, velocity, acceleration;
+  std::vector<Vec2> virtual_position;  ///< segment midpoints (zero mass)
+  double mass = 0.0;                   ///< per particle [kg]
+  [[nodiscard]] std::size_t size() const noexcept { return position.size(); }
+};
+
+template <class Policies = DefaultCellPolicies>
+class BasicCell {
+ public:
+  using policies = Policies;
+  using Kernel = typename Policies::Kernel;
+  using Eos = typename Policies::EquationOfState;
+  using Height = typename Policies::Height;
+  using Transfer = typename Policies::MassTransfer;
+  using Bending = typename Policies::Bending;
+  using Contraction = typename Policies::Contraction;
+  using Attraction = typename Policies::Attraction;
+  using Integrator = typename Policies::Integrator;
+  using Neighbors = typename Policies::Neighbors;
+
+  /// Builds the initial hexagon (centred at `centre`) with the fresh state of `p` imposed:
+  /// X/X0 = 1, P_T = p.turgor, Pi = p.osmotic_potential, L_p = p.permeability.
+  explicit BasicCell(const CellParameters& p, const Vec2& centre = Vec2::Zero())
+      : params_(p),
+        numerics_(derive_numerics(p)),
+        eos_(p.fluid_density, p.compression_modulus),
+        wall_law_(p.shear_modulus, p.height, p.wall_thickness, p.beta),
+        bending_(numerics_.bending_stiffness, 2.0 * pi / p.wall_particles),
+        contraction_(numerics_.contraction_stiffness, p.contraction_ratio) {
+    wall_.position = hexagon_wall(centre, p.hexagon_perimeter, p.wall_particles);
+    fluid_.position = hexagon_fluid_lattice(centre, p.hexagon_perimeter, numerics_.spacing);
+    const std::size_t nf = fluid_.position.size();
+    const std::size_t nw = wall_.position.size();
+    if (nf < 3)
+      throw ParameterError("wall_particles (n_w)", p.wall_particles,
+                           "[12, inf): the hexagon holds fewer than 3 fluid particles");
+    fluid_.velocity.assign(nf, Vec2::Zero());
+    fluid_.acceleration.assign(nf, Vec2::Zero());
+    fluid_.density.assign(nf, p.fluid_density);
+    fluid_.density_rate.assign(nf, 0.0);
+    fluid_.mass.assign(nf, numerics_.fluid_mass);
+    fluid_.mass_rate.assign(nf, 0.0);
+    fluid_.pressure.assign(nf, p.turgor);
+    wall_.velocity.assign(nw, Vec2::Zero());
+    wall_.acceleration.assign(nw, Vec2::Zero());
+    wall_.virtual_position.assign(nw, Vec2::Zero());
+    wall_.mass = numerics_.wall_mass;
+    damping_ = numerics_.damping;
+    initial_diameter_ = std::sqrt(4.0 * polygon_area() / pi);
+    state_.x_over_x0 = 1.0;
+    state_.turgor = p.turgor;
+    state_.osmotic_potential = p.osmotic_potential;
+    state_.permeability = p.permeability;
+    state_.attraction_strength_ratio = p.attraction_strength_ratio;
+    state_.attraction_cutoff_ratio = p.attraction_cutoff_ratio;
+    height_ = Height{}.height(1.0, p.height);
+    previous_height_ = height_;
+    points_.resize(nf + 2 * nw);
+    force_wall_.assign(nw, Vec2::Zero());
+    compute_rates();
+  }
+
+  // ---- integrator contract (KickDriftSystem) ------------------------------------------------
+  void kick(double dt) {
+    const std::size_t nf = fluid_.size();
+    for (std::size_t i = 0; i < nf; ++i) {
+      fluid_.velocity[i] += dt * fluid_.acceleration[i];
+      fluid_.density[i] += dt * fluid_.density_rate[i];
+      if constexpr (Transfer::enabled) fluid_.mass[i] += dt * fluid_.mass_rate[i];
+    }
+    for (std::size_t k = 0; k < wall_.size(); ++k) wall_.velocity[k] += dt * wall_.acceleration[k];
+  }
+
+  /// Stores the current rates (PredictorLeapfrog).
+  void store_rates() {
+    stored_fluid_acceleration_ = fluid_.acceleration;
+    stored_density_rate_ = fluid_.density_rate;
+    stored_wall_acceleration_ = wall_.acceleration;
+    if constexpr (Transfer::enabled) stored_mass_rate_ = fluid_.mass_rate;
+  }
+
+  /// Kicks by dt times (current - stored) rates (PredictorLeapfrog).
+  void kick_rate_change(double dt) {
+    const std::size_t nf = fluid_.size();
+    for (std::size_t i = 0; i < nf; ++i) {
+      fluid_.velocity[i] += dt * (fluid_.acceleration[i] - stored_fluid_acceleration_[i]);
+      fluid_.density[i] += dt * (fluid_.density_rate[i] - stored_density_rate_[i]);
+      if constexpr (Transfer::enabled)
+        fluid_.mass[i] += dt * (fluid_.mass_rate[i] - stored_mass_rate_[i]);
+    }
+    for (std::size_t k = 0; k < wall_.size(); ++k)
+      wall_.velocity[k] += dt * (wall_.acceleration[k] - stored_wall_acceleration_[k]);
+  }
+
+  void drift(double dt) {
+    for (std::size_t i = 0; i < fluid_.size(); ++i) fluid_.position[i] += dt * fluid_.velocity[i];
+    for (std::size_t k = 0; k < wall_.size(); ++k) wall_.position[k] += dt * wall_.velocity[k];
+    last_dt_ = dt;
+    time_ += dt;
+  }
+
+  /// Evaluates every rate of A.1-A.20 at the current state.
+  void compute_rates();
+
+  /// One step of Policies::Integrator (rates must be current; they are left current).
+  void step(double dt) {
+    Integrator{}.step(*this, dt);
+    ++steps_;
+  }
+
+  // ---- state ----------------------------------------------------------------------------
+  [[nodiscard]] const FluidParticles& fluid() const noexcept { return fluid_; }
+  [[nodiscard]] const WallParticles& wall() const noexcept { return wall_; }
+  [[nodiscard]] FluidParticles& fluid() noexcept { return fluid_; }
+  [[nodiscard]] WallParticles& wall() noexcept { return wall_; }
+  [[nodiscard]] const CellParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const DerivedNumerics& numerics() const noexcept { return numerics_; }
+  [[nodiscard]] const CellState& state() const noexcept { return state_; }
+  [[nodiscard]] const FreshReference& fresh() const noexcept { return fresh_; }
+  [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh_.segment_lengths.empty(); }
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
+  [[nodiscard]] double height() const noexcept { return height_; }
+  [[nodiscard]] double smoothing_length() const noexcept { return h_; }
+  [[nodiscard]] double damping() const noexcept { return damping_; }
+  [[nodiscard]] double initial_diameter() const noexcept { return initial_diameter_; }
+  [[nodiscard]] const Eos& equation_of_state() const noexcept { return eos_; }
+  [[nodiscard]] const NeoHookeanWall& wall_law() const noexcept { return wall_law_; }
+
+  /// Imposes a drying state (validated). Recomputes rates.
+  void set_state(const CellState& s) {
+    detail::require_in_half_open("X/X0", s.x_over_x0, 0.0, 1.0);
+    if (!std::isfinite(s.turgor)) throw ParameterError("turgor P_T [Pa]", s.turgor, "finite");
+    if (!(s.osmotic_potential <= 0.0))
+      throw ParameterError("osmotic potential Pi [Pa]", s.osmotic_potential, "(-inf, 0]");
+    detail::require_non_negative("permeability L_p [m/(Pa s)]", s.permeability);
+    detail::require_non_negative("attraction_strength_ratio", s.attraction_strength_ratio);
+    if (!(s.attraction_cutoff_ratio > 1.0))
+      throw ParameterError("attraction_cutoff_ratio (rc/r0)", s.attraction_cutoff_ratio,
+                           "(1, inf)");
+    state_ = s;
+    compute_rates();
+  }
+
+  /// Sets the mass of every wall particle [kg] and the dashpot gamma that follows from it
+  /// (gamma = damping_ratio 2 sqrt(k m_w), DESIGN: gamma follows the wall mass).
+  void set_wall_mass(double mass) {
+    detail::require_positive("wall particle mass [kg]", mass);
+    wall_.mass = mass;
+    damping_ = params_.damping_ratio * 2.0 * std::sqrt(numerics_.wall_stiffness * mass);
+  }
+
+  /// Records the current (relaxed fresh) state as the reference of every later state.
+  void set_fresh_reference() {
+    const std::size_t nw = wall_.size();
+    fresh_.segment_lengths.resize(nw);
+    for (std::size_t k = 0; k < nw; ++k)
+      fresh_.segment_lengths[k] = (wall_.position[(k + 1) % nw] - wall_.position[k]).norm();
+    fresh_.fluid_mass = total_fluid_mass();
+    fresh_.wall_particle_mass = wall_.mass;
+    fresh_.area = polygon_area();
+    fresh_.volume = fresh_.area * height_;
+  }
+
+  /// Scales every fluid particle mass by `mass_factor` and moves all particles affinely about
+  /// the wall centroid by sqrt(mass_factor), so the fluid keeps its density (trial-cell §4.4).
+  /// Velocities are zeroed.
+  void rescale_fluid_mass(double mass_factor) {
+    detail::require_positive("fluid mass factor", mass_factor);
+    const Vec2 c = geometry::centroid(std::span<const Vec2>(wall_.position));
+    const double s = std::sqrt(mass_factor);
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      fluid_.mass[i] *= mass_factor;
+      fluid_.position[i] = c + s * (fluid_.position[i] - c);
+      fluid_.velocity[i].setZero();
+    }
+    for (std::size_t k = 0; k < wall_.size(); ++k) {
+      wall_.position[k] = c + s * (wall_.position[k] - c);
+      wall_.velocity[k].setZero();
+    }
+    previous_height_ = height_;
+    compute_rates();
+  }
+
+  // ---- diagnostics ---------------------------------------------------------------------
+  /// Signed shoelace area of the wall polygon [m^2] (positive: counter-clockwise).
+  [[nodiscard]] double polygon_area() const noexcept {
+    double a = 0.0;
+    const std::size_t n = wall_.size();
+    for (std::size_t k = 0; k < n; ++k) a += cross(wall_.position[k], wall_.position[(k + 1) % n]);
+    return 0.5 * a;
+  }
+  [[nodiscard]] double wall_perimeter() const noexcept {
+    double p = 0.0;
+    const std::size_t n = wall_.size();
+    for (std::size_t k = 0; k < n; ++k) p += (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
+    return p;
+  }
+  [[nodiscard]] geometry::ShapeMetrics shape() const {
+    return geometry::measure(std::span<const Vec2>(wall_.position));
+  }
+  [[nodiscard]] double total_fluid_mass() const noexcept {
+    double m = 0.0;
+    for (double mi : fluid_.mass) m += mi;
+    return m;
+  }
+  /// Mean fluid pressure [Pa]: the measured turgor.
+  [[nodiscard]] double mean_pressure() const noexcept {
+    double s = 0.0;
+    for (double p : fluid_.pressure) s += p;
+    return s / static_cast<double>(fluid_.size());
+  }
+  /// max |rho/rho0 - 1|.
+  [[nodiscard]] double density_error() const noexcept {
+    double e = 0.0;
+    for (double r : fluid_.density) e = std::max(e, std::abs(r / eos_.reference_density() - 1.0));
+    return e;
+  }
+  /// Kinetic energy of fluid and wall [J].
+  [[nodiscard]] double kinetic_energy() const noexcept {
+    double e = 0.0;
+    for (std::size_t i = 0; i < fluid_.size(); ++i) e += fluid_.mass[i] * fluid_.velocity[i].squaredNorm();
+    for (const Vec2& v : wall_.velocity) e += wall_.mass * v.squaredNorm();
+    return 0.5 * e;
+  }
+  /// Total linear momentum [kg m/s].
+  [[nodiscard]] Vec2 momentum() const noexcept {
+    Vec2 p = Vec2::Zero();
+    for (std::size_t i = 0; i < fluid_.size(); ++i) p += fluid_.mass[i] * fluid_.velocity[i];
+    for (const Vec2& v : wall_.velocity) p += wall_.mass * v;
+    return p;
+  }
+  /// Total angular momentum about the origin [kg m^2/s].
+  [[nodiscard]] double angular_momentum() const noexcept {
+    double l = 0.0;
+    for (std::size_t i = 0; i < fluid_.size(); ++i)
+      l += fluid_.mass[i] * cross(fluid_.position[i], fluid_.velocity[i]);
+    for (std::size_t k = 0; k < wall_.size(); ++k)
+      l += wall_.mass * cross(wall_.position[k], wall_.velocity[k]);
+    return l;
+  }
+  /// Axial tension of segment k (spring + contraction) [N].
+  [[nodiscard]] double segment_tension(std::size_t k) const noexcept {
+    const std::size_t n = wall_.size();
+    const double len = (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
+    double t = wall_law_.tension(len / numerics_.segment_length);
+    if constexpr (Contraction::enabled) {
+      if (has_fresh_reference()) t += contraction_.tension(len, fresh_.segment_lengths[k], state_.x_over_x0);
+    }
+    return t;
+  }
+  /// Mean wall tension over segments [N].
+  [[nodiscard]] double mean_wall_tension() const noexcept {
+    double t = 0.0;
+    for (std::size_t k = 0; k < wall_.size(); ++k) t += segment_tension(k);
+    return t / static_cast<double>(wall_.size());
+  }
+  /// Number of fluid particles outside the wall polygon.
+  [[nodiscard]] std::size_t escaped_fluid_count() const {
+    std::size_t n = 0;
+    const std::span<const Vec2> poly(wall_.position);
+    for (const Vec2& x : fluid_.position)
+      if (!geometry::contains(poly, x)) ++n;
+    return n;
+  }
+  /// Mean extension ratio of the wall segments against the hexagon spacing L0.
+  [[nodiscard]] double mean_stretch() const noexcept {
+    return wall_perimeter() / (static_cast<double>(wall_.size()) * numerics_.segment_length);
+  }
+
+  /// Every stable-step limit at the current state.
+  [[nodiscard]] TimeStepLimits time_step_limits() const;
+
+ private:
+  /// Throws InstabilityError naming the step and the first non-finite particle quantity.
+  [[noreturn]] void throw_instability() const {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "turgor: cell state became non-finite at step " << steps_ << " (t = " << time_
+        << " s): ";
+    const auto bad = [](const Vec2& v) { return !std::isfinite(v.x()) || !std::isfinite(v.y()); };
+    for (std::size_t k = 0; k < wall_.size(); ++k) {
+      if (bad(wall_.position[k])) {
+        msg << "wall particle " << k << " position = (" << wall_.position[k].x() << ", "
+            << wall_.position[k].y() << ")";
+        throw InstabilityError(msg.str());
+      }
+    }
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      if (bad(fluid_.position[i]) || !std::isfinite(fluid_.density[i])) {
+        msg << "fluid particle " << i << " position = (" << fluid_.position[i].x() << ", "
+            << fluid_.position[i].y() << "), density = " << fluid_.density[i];
+        throw InstabilityError(msg.str());
+      }
+    }
+    msg << "the wall polygon area is " << polygon_area() << " m^2 (the wall folded onto itself)";
+    throw InstabilityError(msg.str());
+  }
+
+  CellParameters params_;
+  DerivedNumerics numerics_;
+  Eos eos_;
+  NeoHookeanWall wall_law_;
+  Bending bending_;
+  Contraction contraction_;
+  CellState state_{};
+  FreshReference fresh_{};
+  FluidParticles fluid_{};
+  WallParticles wall_{};
+  Neighbors neighbors_{};
+  std::vector<Vec2> points_;      // fluid, wall, virtual: the neighbour-search input
+  std::vector<Vec2> force_wall_;  // scratch: forces on wall particles [N]
+  std::vector<Vec2> stored_fluid_acceleration_, stored_wall_acceleration_;  // PredictorLeapfrog
+  std::vector<double> stored_density_rate_, stored_mass_rate_;
+  double damping_ = 0.0;
+  double initial_diameter_ = 0.0;
+  double height_ = 0.0;
+  double previous_height_ = 0.0;
+  double h_ = 0.0;
+  double length_scale_ = 1.0;
+  double last_dt_ = 0.0;
+  double time_ = 0.0;
+  std::size_t steps_ = 0;
+};
+
+template <class Policies>
+void BasicCell<Policies>::compute_rates() {
+  const std::size_t nf = fluid_.size();
+  const std::size_t nw = wall_.size();
+  const Kernel kernel{};
+
+  // Geometry of the wall: area, diameter, mean stretch, height (A.17) and its rate (A.16).
+  const double area = polygon_area();
+  const double perimeter = wall_perimeter();
+  const double diameter = std::sqrt(4.0 * std::abs(area) / pi);
+  if (!std::isfinite(diameter) || !(diameter > 0.0)) throw_instability();
+  length_scale_ = diameter / initial_diameter_;
+  h_ = length_scale_ * numerics_.smoothing_length;  // A.12
+  const double lambda_mean = perimeter / (static_cast<double>(nw) * numerics_.segment_length);
+  height_ = Height{}.height(lambda_mean, params_.height);
+  const double z = height_;
+  const double z_rate = last_dt_ > 0.0 ? (height_ - previous_height_) / last_dt_ : 0.0;
+  previous_height_ = height_;
+
+  // Interaction laws at the current length scale (DESIGN §5.6: LJ lengths follow D/D0).
+  const double r0_fw = length_scale_ * numerics_.fluid_wall_length;
+  const double r0_ww = length_scale_ * numerics_.wall_wall_length;
+  const LennardJonesRepulsion fluid_wall(numerics_.contact_strength, r0_fw);
+  const LennardJonesRepulsion wall_wall(numerics_.contact_strength, r0_ww);
+  const Attraction attraction(state_.attraction_strength_ratio * numerics_.contact_strength, r0_fw,
+                              state_.attraction_cutoff_ratio * r0_fw);
+
+  // Pressures (A.13).
+  for (std::size_t i = 0; i < nf; ++i) {
+    fluid_.pressure[i] = eos_.pressure(fluid_.density[i], state_.turgor);
+    fluid_.acceleration[i].setZero();
+    fluid_.density_rate[i] = 0.0;  // accumulates d rho*/dt first
+  }
+  for (std::size_t k = 0; k < nw; ++k) {
+    wall_.virtual_position[k] = 0.5 * (wall_.position[k] + wall_.position[(k + 1) % nw]);
+    force_wall_[k].setZero();
+  }
+
+  // Neighbour search over fluid, wall and virtual particles together.
+  std::copy(fluid_.position.begin(), fluid_.position.end(), points_.begin());
+  std::copy(wall_.position.begin(), wall_.position.end(), points_.begin() + static_cast<std::ptrdiff_t>(nf));
+  std::copy(wall_.virtual_position.begin(), wall_.virtual_position.end(),
+            points_.begin() + static_cast<std::ptrdiff_t>(nf + nw));
+  const double support = Kernel::support_radius * h_;
+  const double cutoff = std::max({support, r0_fw, r0_ww, attraction.range()});
+  const double support2 = support * support;
+  neighbors_.build(std::span<const Vec2>(points_), cutoff);
+
+  const int inf = static_cast<int>(nf);
+  const int inw = static_cast<int>(nw);
+  const double mu = params_.viscosity;
+  std::vector<Vec2>& fx = force_wall_;
+
+  neighbors_.for_each_pair(std::span<const Vec2>(points_), [&](int i, int j, const Vec2& x_ij, double r2) {
+    if (j < inf) {
+      // fluid-fluid: A.10, A.11, A.15
+      if (r2 >= support2 || r2 <= 0.0) return;
+      const auto ui = static_cast<std::size_t>(i);
+      const auto uj = static_cast<std::size_t>(j);
+      const double r = std::sqrt(r2);
+      const double dwdr = kernel.derivative(r, h_);
+      const Vec2 grad = (dwdr / r) * x_ij;
+      const double rho_i = fluid_.density[ui], rho_j = fluid_.density[uj];
+      const double m_i = fluid_.mass[ui], m_j = fluid_.mass[uj];
+      const Vec2 v_ij = fluid_.velocity[ui] - fluid_.velocity[uj];
+      const double s = sph::pressure_factor(fluid_.pressure[ui], rho_i, fluid_.pressure[uj], rho_j, z);
+      Vec2 pair = s * grad;
+      if (mu > 0.0) pair += sph::viscous_factor(mu, mu, rho_i, rho_j, z, r, dwdr) * v_ij;
+      fluid_.acceleration[ui] += m_j * pair;
+      fluid_.acceleration[uj] -= m_i * pair;
+      const double vg = v_ij.dot(grad);
+      fluid_.density_rate[ui] += m_j * vg;
+      fluid_.density_rate[uj] += m_i * vg;
+      return;
+    }
+    if (i < inf) {
+      // fluid i with wall (j < nf + nw) or virtual particle: A.5/A.6, A.19, A.20
+      double f = fluid_wall.factor(r2);
+      if constexpr (Attraction::enabled) f += attraction.factor(r2);
+      if (f == 0.0) return;
+      const Vec2 force = f * x_ij;  // on fluid i
+      const auto ui = static_cast<std::size_t>(i);
+      fluid_.acceleration[ui] += force / fluid_.mass[ui];
+      if (j < inf + inw) {
+        fx[static_cast<std::size_t>(j - inf)] -= force;
+      } else {
+        const auto k = static_cast<std::size_t>(j - inf - inw);
+        fx[k] -= 0.5 * force;
+        fx[(k + 1) % nw] -= 0.5 * force;
+      }
+      return;
+    }
+    // both wall or virtual: only non-bonded wall-wall repulsion
+    if (j >= inf + inw) return;
+    const int a = i - inf, b = j - inf;
+    const int gap = b - a;  // b > a
+    if (gap <= 1 || gap >= inw - 1) return;  // bonded neighbours (including the closing bond)
+    const double f = wall_wall.factor(r2);
+    if (f == 0.0) return;
+    fx[static_cast<std::size_t>(a)] += f * x_ij;
+    fx[static_cast<std::size_t>(b)] -= f * x_ij;
+  });
+
+  // Bonded wall forces: Neo-Hookean spring (A.2), contraction (A.8), dashpot (A.4).
+  const bool contract = Contraction::enabled && has_fresh_reference();
+  for (std::size_t k = 0; k < nw; ++k) {
+    const std::size_t j = (k + 1) % nw;
+    const Vec2 d = wall_.position[j] - wall_.position[k];
+    const double len = d.norm();
+    double tension = wall_law_.tension(len / numerics_.segment_length);
+    if constexpr (Contraction::enabled) {
+      if (contract) tension += contraction_.tension(len, fresh_.segment_lengths[k], state_.x_over_x0);
+    }
+    Vec2 f = (tension / len) * d;                          // pulls k toward j
+    f -= damping_ * (wall_.velocity[k] - wall_.velocity[j]);  // dashpot on k
+    fx[k] += f;
+    fx[j] -= f;
+  }
+  // Bending (A.7) at every vertex.
+  if constexpr (Bending::enabled) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      const std::size_t p = (k + nw - 1) % nw, n = (k + 1) % nw;
+      const VertexForces vf = bending_.forces(wall_.position[p], wall_.position[k], wall_.position[n]);
+      fx[p] += vf.previous;
+      fx[k] += vf.middle;
+      fx[n] += vf.next;
+    }
+  }
+  for (std::size_t k = 0; k < nw; ++k) wall_.acceleration[k] = fx[k] / wall_.mass;
+
+  // Mass transfer (A.18) and the density rate (A.14).
+  const double surface = cylinder_surface_area(perimeter, z, std::abs(area));
+  const Transfer transfer(state_.permeability);
+  double driving_pressure = 0.0;  // the cell's mean pressure, unless A.18 is sampled per particle
+  if constexpr (Transfer::enabled) {
+    if (!params_.osmosis_per_particle) {
+      for (std::size_t i = 0; i < nf; ++i) driving_pressure += fluid_.pressure[i];
+      driving_pressure /= static_cast<double>(nf);
+    }
+  }
+  for (std::size_t i = 0; i < nf; ++i) {
+    double dm = 0.0;
+    if constexpr (Transfer::enabled) {
+      const double p_i = params_.osmosis_per_particle ? fluid_.pressure[i] : driving_pressure;
+      dm = transfer.mass_rate(surface, fluid_.density[i], p_i, state_.osmotic_potential, inf);
+      fluid_.mass_rate[i] = dm;
+    }
+    fluid_.density_rate[i] =
+        sph::density_rate(fluid_.density[i], fluid_.mass[i], z, fluid_.density_rate[i], z_rate, dm);
+  }
+}
+
+template <class Policies>
+TimeStepLimits BasicCell<Policies>::time_step_limits() const {
+  TimeStepLimits t;
+  double rho_max = 0.0, v2_max = 0.0, m_f_min = INFINITY;
+  for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    rho_max = std::max(rho_max, fluid_.density[i]);
+    v2_max = std::max(v2_max, fluid_.velocity[i].squaredNorm());
+    m_f_min = std::min(m_f_min, fluid_.mass[i]);
+  }
+  const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
+  t.acoustic = TimeStepLimits::cfl * h_ / (c + std::sqrt(v2_max));
+  if (params_.viscosity > 0.0)
+    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() / params_.viscosity;
+  double k_max = 0.0, len_min = INFINITY;
+  const std::size_t nw = wall_.size();
+  for (std::size_t k = 0; k < nw; ++k) {
+    const double len = (wall_.position[(k + 1) % nw] - wall_.position[k]).norm();
+    len_min = std::min(len_min, len);
+    k_max = std::max(k_max, wall_law_.stiffness(len / numerics_.segment_length, numerics_.segment_length));
+  }
+  if constexpr (Contraction::enabled) {
+    if (has_fresh_reference()) k_max += contraction_.stiffness();
+  }
+  if constexpr (Bending::enabled) k_max += 8.0 * bending_.stiffness() / (len_min * len_min);
+  t.wall_spring = TimeStepLimits::spring_factor * std::sqrt(wall_.mass / k_max);
+  if (damping_ > 0.0) t.dashpot = wall_.mass / (4.0 * damping_);
+  const LennardJonesRepulsion contact(numerics_.contact_strength,
+                                      length_scale_ * numerics_.fluid_wall_length);
+  double k_contact = contact.stiffness(0.9);
+  k_contact *= std::max(1.0, state_.attraction_strength_ratio);
+  t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min, wall_.mass) / k_contact);
+  return t;
+}
+
+/// The paper's cell.
+using Cell = BasicCell<DefaultCellPolicies>;
+
+}  // namespace turgor

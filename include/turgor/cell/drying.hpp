@@ -1,0 +1,125 @@
+#pragma once
+/// \file
+/// The moisture-content drying method (paper §2.3, DESIGN.md "Drying") as policies.
+///
+/// A dried state X/X0 is its own relaxation from the previous equilibrium, not a drying
+/// history. `prepare_dried_state(cell, x, method)`:
+///  1. scales the fluid mass to `method.fluid_mass_ratio(x)` of the fresh fluid mass and moves
+///     every particle affinely about the centroid so the fluid keeps rho0 (trial-cell §4.4);
+///  2. sets the wall particle mass to x times its fresh value (wall drying, §8.1) and gamma
+///     with it;
+///  3. imposes the method's turgor P_T, osmotic potential Pi, permeability and fluid-wall
+///     attraction, and X/X0 for the contraction of A.8 (L0' = fresh segment lengths).
+///
+/// Two readings of the method (trial-cell.md §2):
+///  - `OsmoticDrying`: L_p > 0 and Pi = -P_T(x): the fluid refills until P = P_T, so the mass
+///    set in step 1 is forgotten and the wall law and P_T(x) alone set a round, taut cell.
+///  - `FixedMassDrying`: L_p = 0 and P_T = 0: the fluid mass stays at its X/X0 value, as it
+///    does on the mechanical time scale with a physical L_p; a stronger, longer-range
+///    fluid-wall attraction keeps the fluid on the slack wall, which wrinkles.
+///
+/// Decisions (DESIGN.md §5.1-5.3):
+///  - fluid mass at X/X0 (5.1): `FluidMassRule::plain` scales it by X/X0 (the paper's
+///    "moisture content-based" reduction of fluid mass); `solute_aware` keeps the dry solids
+///    in the sap: (X/X0 X0 + 1)/(X0 + 1), offered for comparison;
+///  - osmotic potential (5.2): Pi = -P_T(x), the paper's fresh rule |Pi| = P_T applied to
+///    every state;
+///  - turgor law (5.3): P_T(x) = P_T0 x^n with n = 1 by default (the simplest law that falls
+///    to zero with the moisture, notes/parameters.md §2.1); in the fixed-mass reading P_T = 0,
+///    because a fluid at rho0 has pressure P_T and could not fill a slack wall otherwise.
+#include <cmath>
+#include <concepts>
+#include <optional>
+#include <string_view>
+
+#include "turgor/cell/state.hpp"
+#include "turgor/core/error.hpp"
+
+namespace turgor {
+
+/// How the fluid mass follows X/X0 (DESIGN.md §5.1).
+struct FluidMassRule {
+  enum class Kind { plain, solute_aware };
+  Kind kind = Kind::plain;
+  double fresh_moisture_dry_basis = 5.7;  ///< X0 [kg water / kg solids], for solute_aware
+
+  [[nodiscard]] double ratio(double x_over_x0) const {
+    detail::require_in_half_open("X/X0", x_over_x0, 0.0, 1.0);
+    if (kind == Kind::plain) return x_over_x0;
+    detail::require_positive("fresh moisture X0 (dry basis)", fresh_moisture_dry_basis);
+    const double x0 = fresh_moisture_dry_basis;
+    return (x_over_x0 * x0 + 1.0) / (x0 + 1.0);
+  }
+};
+
+/// What a drying method imposes at X/X0 = x, given the fresh parameters.
+struct DriedState {
+  /// Fluid mass / fresh fluid mass at the start of the relaxation; empty: keep the mass of
+  /// the previous equilibrium.
+  std::optional<double> fluid_mass_ratio;
+  CellState state;
+};
+
+template <class M>
+concept DryingMethod = requires(const M& m, double x, double p_t0, double lp, double a, double rc) {
+  { M::name } -> std::convertible_to<std::string_view>;
+  { m.dried_state(x, p_t0, lp, a, rc) } -> std::same_as<DriedState>;
+};
+
+struct OsmoticDrying {
+  static constexpr std::string_view name = "osmotic";
+  double turgor_exponent = 1.0;  ///< n of P_T = P_T0 x^n
+  FluidMassRule mass_rule{};
+
+  /// \param turgor0 P_T0 [Pa]; \param permeability L_p; \param attraction f0a/f0; \param cutoff rc/r0.
+  /// The relaxation starts from the previous equilibrium's fluid mass, not from
+  /// `mass_rule(x)`: osmosis forgets the starting mass, and starting from X/X0 M0 put the
+  /// fluid into tension and cavitated it (measured at X/X0 = 0.3, 48 wall particles: the fluid
+  /// filled 70 % of the cell and the wall carried 28 % of the Laplace load). Set
+  /// `start_from_moisture_mass` to start from mass_rule(x) anyway.
+  [[nodiscard]] DriedState dried_state(double x, double turgor0, double permeability,
+                                       double attraction, double cutoff) const {
+    detail::require_in_half_open("X/X0", x, 0.0, 1.0);
+    detail::require_non_negative("turgor exponent", turgor_exponent);
+    const double p_t = turgor0 * std::pow(x, turgor_exponent);
+    std::optional<double> ratio;
+    if (start_from_moisture_mass) ratio = mass_rule.ratio(x);
+    return {ratio, CellState{x, p_t, -p_t, permeability, attraction, cutoff}};
+  }
+  bool start_from_moisture_mass = false;
+};
+
+struct FixedMassDrying {
+  static constexpr std::string_view name = "fixed_mass";
+  FluidMassRule mass_rule{};
+  /// Fluid-wall attraction of the slack wall (trial-cell.md §2: 10 f0 up to 3 r0).
+  double attraction_strength_ratio = 10.0;
+  double attraction_cutoff_ratio = 3.0;
+
+  [[nodiscard]] DriedState dried_state(double x, double /*turgor0*/, double /*permeability*/,
+                                       double /*attraction*/, double /*cutoff*/) const {
+    detail::require_in_half_open("X/X0", x, 0.0, 1.0);
+    return {mass_rule.ratio(x),
+            CellState{x, 0.0, 0.0, 0.0, attraction_strength_ratio, attraction_cutoff_ratio}};
+  }
+};
+
+/// Prepares `cell` (which must hold its fresh reference) for relaxation at X/X0 = x.
+template <class CellT, DryingMethod M>
+void prepare_dried_state(CellT& cell, double x, const M& method) {
+  detail::require_in_half_open("X/X0", x, 0.0, 1.0);
+  if (!cell.has_fresh_reference())
+    throw Error("turgor: prepare_dried_state needs the relaxed fresh state: call "
+                "set_fresh_reference() after relaxing the fresh cell");
+  const auto& p = cell.parameters();
+  const DriedState d = method.dried_state(x, p.turgor, p.permeability,
+                                          p.attraction_strength_ratio, p.attraction_cutoff_ratio);
+  cell.set_wall_mass(x * cell.fresh().wall_particle_mass);
+  cell.set_state(d.state);
+  const double factor =
+      d.fluid_mass_ratio ? *d.fluid_mass_ratio * cell.fresh().fluid_mass / cell.total_fluid_mass()
+                         : 1.0;
+  cell.rescale_fluid_mass(factor);
+}
+
+}  // namespace turgor

@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// Analytic equilibrium of a round cell: the oracle of the osmotic drying reading.
+///
+/// A regular n-gon of circumradius R with wall tension T per segment and in-plane pressure
+/// load P Z balances when T = P R Z (the 2-D Young-Laplace law). With the Neo-Hookean spring
+/// (A.2) and, in a dried state, the contraction (A.8):
+///
+///   G Z0 T0 f(lambda) + k_wc (L - L0' (1 - (a/b)(1 - X/X0))) = P_T R Z(lambda),
+///   L = 2 R sin(pi/n),  lambda = L / L0,
+///
+/// with Z(lambda) the height law the cell uses (DESIGN.md §4). solve_round_cell returns R.
+#include <cmath>
+#include <functional>
+
+#include "turgor/cell/parameters.hpp"
+#include "turgor/core/error.hpp"
+#include "turgor/wall/contraction.hpp"
+#include "turgor/wall/neo_hookean.hpp"
+
+namespace turgor {
+
+struct RoundCellState {
+  double turgor;                 ///< P_T [Pa] (> 0)
+  double x_over_x0 = 1.0;        ///< X/X0
+  double fresh_segment_length = 0.0;  ///< L0' [m]; 0: no contraction (the fresh state)
+};
+
+/// Circumradius R [m] of the round equilibrium; `height(lambda)` is the cell's height law [m].
+[[nodiscard]] inline double solve_round_cell(const CellParameters& p, const RoundCellState& s,
+                                             const std::function<double(double)>& height) {
+  detail::require_positive("round-cell turgor P_T [Pa]", s.turgor);
+  const DerivedNumerics d = derive_numerics(p);
+  const NeoHookeanWall wall(p.shear_modulus, p.height, p.wall_thickness, p.beta);
+  const LinearContraction contraction(d.contraction_stiffness, p.contraction_ratio);
+  const double n = p.wall_particles;
+  const double chord = 2.0 * std::sin(pi / n);
+  const auto residual = [&](double r) {
+    const double len = chord * r;
+    const double lambda = len / d.segment_length;
+    double tension = wall.tension(lambda);
+    if (s.fresh_segment_length > 0.0)
+      tension += contraction.tension(len, s.fresh_segment_length, s.x_over_x0);
+    return tension - s.turgor * r * height(lambda);
+  };
+  // The stable root: scanning up in R, the first place where tension - load turns from negative
+  // (the load wins, the cell grows) to positive (the wall wins). A second, unstable root exists
+  // at large R, where A.17 makes the load grow like R^2 while the tension grows like R.
+  const double lo = 0.2 * d.segment_length / chord, hi = 10.0 * d.segment_length / chord;
+  const int samples = 2000;
+  double prev_r = lo, prev_f = residual(lo);
+  for (int k = 1; k <= samples; ++k) {
+    const double r = lo + (hi - lo) * k / samples;
+    const double f = residual(r);
+    if (prev_f < 0.0 && f >= 0.0) {
+      double a = prev_r, b = r;
+      for (int it = 0; it < 200; ++it) {
+        const double m = 0.5 * (a + b);
+        if (residual(m) < 0.0) a = m; else b = m;
+      }
+      return 0.5 * (a + b);
+    }
+    prev_r = r;
+    prev_f = f;
+  }
+  throw Error("turgor: no round-cell equilibrium found between 0.2 and 10 hexagon sizes");
+}
+
+/// Area of the regular n-gon of circumradius r [m^2].
+[[nodiscard]] inline double regular_polygon_area(int n, double r) {
+  return 0.5 * n * r * r * std::sin(2.0 * pi / n);
+}
+
+}  // namespace turgor

@@ -1,0 +1,21 @@
+# Script mode: install (MODE=installed) or point at the build tree (MODE=build_tree), then build
+# and run the consumer project. Any failing step fails the test.
+file(REMOVE_RECURSE ${SCRATCH})
+file(MAKE_DIRECTORY ${SCRATCH})
+function(run_step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "step failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+endfunction()
+if(MODE STREQUAL "installed")
+  run_step(${CMAKE_COMMAND} --install ${TURGOR_BUILD_DIR} --prefix ${SCRATCH}/prefix)
+  set(locate -DCMAKE_PREFIX_PATH=${SCRATCH}/prefix)
+else()
+  set(locate -Dturgor_DIR=${TURGOR_BUILD_DIR})
+endif()
+run_step(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${SCRATCH}/build -G ${GENERATOR}
+  -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release ${locate})
+run_step(${CMAKE_COMMAND} --build ${SCRATCH}/build)
+find_program(consumer_exe turgor_consumer PATHS ${SCRATCH}/build NO_DEFAULT_PATH REQUIRED)
+run_step(${consumer_exe})
