@@ -5,7 +5,9 @@
 // permeability, and the cell relaxes again. The table on stdout and DIR/single_cell.csv have
 // one row per state, fresh first; DIR/single_cell_<x>.vtp are ParaView snapshots.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,7 +23,8 @@ struct Row {
   double x = 1.0;
   turgor::geometry::ShapeMetrics shape{};
   double mean_pressure = 0.0, imposed_turgor = 0.0, fluid_mass_ratio = 1.0, density_error = 0.0;
-  double laplace_ratio = NAN, dt = 0.0, height = 0.0, seconds = 0.0;
+  double laplace_ratio = NAN, dt = 0.0, height = 0.0, seconds = 0.0, fluid_fill = 1.0;
+  double mass_spread = 1.0;
   std::size_t steps = 0, escaped = 0;
   bool converged = false;
   std::string limiting;
@@ -29,7 +32,7 @@ struct Row {
 
 template <class CellT>
 Row measure(const CellT& cell, double x, std::size_t steps, bool converged, double dt,
-            double seconds, double fresh_mass) {
+            double seconds, double fresh_mass, const std::string& limiting) {
   Row r;
   r.x = x;
   r.shape = cell.shape();
@@ -37,17 +40,20 @@ Row measure(const CellT& cell, double x, std::size_t steps, bool converged, doub
   r.imposed_turgor = cell.state().turgor;
   r.fluid_mass_ratio = fresh_mass > 0.0 ? cell.total_fluid_mass() / fresh_mass : 1.0;
   r.density_error = cell.density_error();
-  // Young-Laplace: mean wall tension against P R Z with R the equivalent radius.
+  // Young-Laplace: mean wall tension against P R Z with R the equivalent radius; empty when
+  // the state imposes no turgor (the fixed-mass reading), where the law does not apply.
   const double load = r.mean_pressure * 0.5 * r.shape.feret_diameter * cell.height();
-  if (std::abs(r.mean_pressure) > 1e-3 * cell.parameters().turgor)
-    r.laplace_ratio = cell.mean_wall_tension() / load;
+  if (cell.state().turgor > 0.0) r.laplace_ratio = cell.mean_wall_tension() / load;
   r.dt = dt;
   r.height = cell.height();
   r.steps = steps;
   r.converged = converged;
   r.escaped = cell.escaped_fluid_count();
+  r.fluid_fill = cell.fluid_fill();
+  const auto [lo, hi] = std::minmax_element(cell.fluid().mass.begin(), cell.fluid().mass.end());
+  r.mass_spread = *hi / *lo;
   r.seconds = seconds;
-  r.limiting = std::string(cell.time_step_limits().limiting());
+  r.limiting = limiting;
   return r;
 }
 
@@ -98,9 +104,30 @@ std::string state_tag(double x) {
   return buf;
 }
 
+struct Options {
+  int wall_particles = 96;
+  std::size_t max_steps = 400000;
+  double area_tolerance = turgor::RelaxationSettings{}.area_drift_tolerance;
+  double ke_tolerance = turgor::RelaxationSettings{}.kinetic_energy_tolerance;
+};
+
+/// Draws DIR/single_cell.png with scripts/plot_single_cell.py when Debian's Python and
+/// matplotlib are there; says so and carries on when they are not.
+void plot(const std::filesystem::path& out) {
+  const std::filesystem::path script = std::filesystem::path(TURGOR_SCRIPTS_DIR) / "plot_single_cell.py";
+  if (!std::filesystem::exists("/usr/bin/python3") || !std::filesystem::exists(script)) {
+    std::fprintf(stderr, "single_cell: no /usr/bin/python3 or %s: skipping the figure\n",
+                 script.c_str());
+    return;
+  }
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "single_cell: the figure script failed (is python3-matplotlib installed?)\n");
+}
+
 template <class Method>
-int run(const Method& method, int wall_particles, const std::filesystem::path& out,
-        std::size_t max_steps) {
+int run(const Method& method, const Options& opt, const std::filesystem::path& out) {
+  const int wall_particles = opt.wall_particles;
   using clock = std::chrono::steady_clock;
   turgor::Cell cell(turgor::materials::apple(wall_particles));
   std::filesystem::create_directories(out);
@@ -112,7 +139,9 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
   bool all_converged = true;
   for (double x : states) {
     turgor::RelaxationSettings settings;
-    settings.max_steps = max_steps;
+    settings.max_steps = opt.max_steps;
+    settings.area_drift_tolerance = opt.area_tolerance;
+    settings.kinetic_energy_tolerance = opt.ke_tolerance;
     const auto t0 = clock::now();
     settings.observer = [&](const turgor::RelaxationProgress& p) {
       if (p.steps % 10000 != 0) return;
@@ -120,6 +149,12 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
                    p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy);
     };
     if (x < 1.0) turgor::prepare_dried_state(cell, x, method);
+    const turgor::TimeStepLimits lim = cell.time_step_limits();
+    std::fprintf(stderr,
+                 "X/X0 = %.2f: stable dt %.3f ns set by %s (acoustic %.2f, viscous %.1f, wall "
+                 "spring %.2f, dashpot %.2f, contact %.2f ns)\n",
+                 x, lim.stable() * 1e9, std::string(lim.limiting()).c_str(), lim.acoustic * 1e9,
+                 lim.viscous * 1e9, lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9);
     std::size_t steps = 0;
     bool converged = true;
     double dt = 0.0;
@@ -134,9 +169,10 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
       dt = cell.time_step_limits().stable();
     }
     all_converged = all_converged && converged;
+    const std::string limiting(cell.time_step_limits().limiting());  // before L0' is set
     if (x == 1.0) cell.set_fresh_reference();
     const double secs = std::chrono::duration<double>(clock::now() - t0).count();
-    rows.push_back(measure(cell, x, steps, converged, dt, secs, cell.fresh().fluid_mass));
+    rows.push_back(measure(cell, x, steps, converged, dt, secs, cell.fresh().fluid_mass, limiting));
     write_snapshot(cell, out / ("single_cell_" + state_tag(x) + ".vtp"), x);
   }
 
@@ -146,7 +182,7 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
                               "concave_vertices", "imposed_turgor_kpa", "fluid_mass_ratio",
                               "density_error", "laplace_ratio", "dt_ns", "converged", "A_A0",
                               "P_P0", "D_D0", "R_R0", "height_um", "escaped_fluid",
-                              "dt_limit", "wall_seconds"});
+                              "dt_limit", "fluid_fill", "mass_max_over_min", "wall_seconds"});
   std::printf("%6s %10s %9s %8s %7s %6s %6s %9s %7s %8s %6s %6s %6s %6s %5s\n", "X/X0", "A[um2]",
               "P[um]", "D[um]", "R", "EL", "C", "P[kPa]", "steps", "solidity", "A/A0",
               "P/P0", "D/D0", "R/R0", "conv");
@@ -160,7 +196,7 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
                    r.density_error, laplace, r.dt * 1e9, r.converged, s.area / f.shape.area,
                    s.perimeter / f.shape.perimeter, s.feret_diameter / f.shape.feret_diameter,
                    s.roundness / f.shape.roundness, r.height * 1e6, r.escaped, r.limiting,
-                   r.seconds});
+                   r.fluid_fill, r.mass_spread, r.seconds});
     std::printf("%6.2f %10.1f %9.2f %8.2f %7.4f %6.3f %6.3f %9.2f %7zu %8.4f %6.3f %6.3f %6.3f %6.3f %5s\n",
                 r.x, s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
                 s.elongation, s.compactness, r.mean_pressure * 1e-3, r.steps, s.solidity,
@@ -169,7 +205,9 @@ int run(const Method& method, int wall_particles, const std::filesystem::path& o
                 r.converged ? "yes" : "no");
   }
   table.write(out / "single_cell.csv");
-  std::fprintf(stderr, "single_cell: wrote %s\n", (out / "single_cell.csv").c_str());
+  std::fprintf(stderr, "single_cell: wrote %s and %zu snapshots (.vtp, ParaView)\n",
+               (out / "single_cell.csv").c_str(), rows.size());
+  plot(out);
   return all_converged ? 0 : 2;
 }
 
@@ -179,22 +217,29 @@ int main(int argc, char** argv) {
   CLI::App app{"One apple cell relaxed fresh and dried to X/X0 = 0.8, 0.6, 0.4, 0.3"};
   std::string method = "fixed_mass";
   std::string out = "single_cell_out";
-  int wall_particles = 96;
-  std::size_t max_steps = 400000;
+  Options opt;
   app.add_option("--method", method, "drying method")
       ->check(CLI::IsMember({"osmotic", "fixed_mass"}))
       ->capture_default_str();
   app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_option("--wall-particles", wall_particles, "wall particles per cell (>= 12)")
+  app.add_option("--wall-particles", opt.wall_particles, "wall particles per cell (>= 12)")
       ->check(CLI::Range(12, 100000))
       ->capture_default_str();
-  app.add_option("--max-steps", max_steps, "step cap per state")
+  app.add_option("--area-tolerance", opt.area_tolerance,
+                 "relative area drift over the 5000-step window that counts as converged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--ke-tolerance", opt.ke_tolerance,
+                 "kinetic energy / (P_T0 A_hex Z0) that counts as converged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    if (method == "osmotic") return run(turgor::OsmoticDrying{}, wall_particles, out, max_steps);
-    return run(turgor::FixedMassDrying{}, wall_particles, out, max_steps);
+    if (method == "osmotic") return run(turgor::OsmoticDrying{}, opt, out);
+    return run(turgor::FixedMassDrying{}, opt, out);
   } catch (const turgor::Error& e) {
     std::fprintf(stderr, "single_cell: error: %s\n", e.what());
     return 1;

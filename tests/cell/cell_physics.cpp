@@ -72,10 +72,13 @@ TEST_CASE("osmotic dried states follow the analytic round-cell balance within 0.
   const double r0 = turgor::solve_round_cell(p, {p.turgor, 1.0, 0.0}, height);
   const double a0_analytic = turgor::regular_polygon_area(p.wall_particles, r0);
   const double l0_analytic = 2.0 * r0 * std::sin(turgor::pi / p.wall_particles);
+  double previous = 1.0;
   for (double x : {0.6, 0.3}) {
     turgor::prepare_dried_state(c, x, turgor::OsmoticDrying{});
     const auto rep = turgor::relax(c);
     const double ratio = c.shape().area / a0;
+    CHECK(ratio < previous);  // the area falls at every drying state
+    previous = ratio;
     const double r = turgor::solve_round_cell(p, {p.turgor * x, x, l0_analytic}, height);
     const double ratio_analytic = turgor::regular_polygon_area(p.wall_particles, r) / a0_analytic;
     MESSAGE("X/X0 = " << x << ": A/A0 simulated " << ratio << ", analytic " << ratio_analytic

@@ -59,3 +59,14 @@ TEST_CASE("prepare_dried_state sets fluid and wall mass, keeps density, needs th
   CHECK_THROWS_AS(turgor::prepare_dried_state(cell, 0.0, turgor::OsmoticDrying{}), turgor::ParameterError);
   CHECK_THROWS_AS(turgor::prepare_dried_state(cell, 1.5, turgor::OsmoticDrying{}), turgor::ParameterError);
 }
+
+TEST_CASE("A.12 and DESIGN §5.6/5.8: h and the LJ lengths follow the cell's own D over the hexagon's D0") {
+  turgor::Cell cell(turgor::materials::apple(48));
+  CHECK(cell.length_scale() == doctest::Approx(1.0));
+  CHECK(cell.smoothing_length() == doctest::Approx(cell.numerics().smoothing_length));
+  cell.set_fresh_reference();
+  turgor::prepare_dried_state(cell, 0.5, turgor::FixedMassDrying{});
+  // fluid mass halved, all positions scaled by sqrt(0.5) about the centroid: D/D0 = sqrt(0.5)
+  CHECK(cell.length_scale() == doctest::Approx(std::sqrt(0.5)).epsilon(1e-9));
+  CHECK(cell.smoothing_length() == doctest::Approx(std::sqrt(0.5) * cell.numerics().smoothing_length).epsilon(1e-9));
+}

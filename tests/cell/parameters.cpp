@@ -69,3 +69,21 @@ TEST_CASE("derived numerics follow the stated formulas") {
   // k_wc = 10 k_w(lambda0) = 3.2e4 N/m at the paper's resolution (trial-cell.md §2)
   CHECK(d.contraction_stiffness == doctest::Approx(3.2e4).epsilon(0.05));
 }
+
+TEST_CASE("masses, X/X0 and imposed states outside their ranges are refused by name") {
+  turgor::Cell cell(turgor::materials::apple(24));
+  CHECK_THROWS_WITH_AS(cell.set_wall_mass(0.0), doctest::Contains("wall particle mass"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(cell.set_wall_mass(-1e-12), doctest::Contains("(0, inf)"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(cell.rescale_fluid_mass(0.0), doctest::Contains("fluid mass factor"), turgor::ParameterError);
+  turgor::CellState s = cell.state();
+  s.x_over_x0 = 0.0;
+  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("X/X0' = 0 is invalid; valid range: (0, 1]"), turgor::ParameterError);
+  s.x_over_x0 = 1.01;
+  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("1.01"), turgor::ParameterError);
+  s = cell.state();
+  s.osmotic_potential = 10.0;
+  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("osmotic potential"), turgor::ParameterError);
+  s = cell.state();
+  s.permeability = -1.0;
+  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("L_p"), turgor::ParameterError);
+}

@@ -191,6 +191,8 @@ class BasicCell {
   [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
   [[nodiscard]] double height() const noexcept { return height_; }
   [[nodiscard]] double smoothing_length() const noexcept { return h_; }
+  /// D / D0 of A.12 (D0 the initial hexagon's): h and every LJ length are h0 and r0 times it.
+  [[nodiscard]] double length_scale() const noexcept { return length_scale_; }
   [[nodiscard]] double damping() const noexcept { return damping_; }
   [[nodiscard]] double initial_diameter() const noexcept { return initial_diameter_; }
   [[nodiscard]] const Eos& equation_of_state() const noexcept { return eos_; }
@@ -272,6 +274,13 @@ class BasicCell {
     double m = 0.0;
     for (double mi : fluid_.mass) m += mi;
     return m;
+  }
+  /// Fluid volume sum(m_i / rho_i) over the cell volume A Z: 1 when the fluid fills the wall,
+  /// below 1 when it has pulled away from part of it (voids).
+  [[nodiscard]] double fluid_fill() const noexcept {
+    double v = 0.0;
+    for (std::size_t i = 0; i < fluid_.size(); ++i) v += fluid_.mass[i] / fluid_.density[i];
+    return v / (std::abs(polygon_area()) * height_);
   }
   /// Mean fluid pressure [Pa]: the measured turgor.
   [[nodiscard]] double mean_pressure() const noexcept {

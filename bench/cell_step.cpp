@@ -1,0 +1,65 @@
+// One step of a single apple cell with every term, and with each optional term dropped at
+// compile time. A dropped term must save its share: compare the rows as ratios in one run.
+//
+//   turgor_bench --benchmark_filter=cell_step
+#include <benchmark/benchmark.h>
+
+#include <turgor/turgor.hpp>
+
+namespace {
+
+struct NoBendingPolicies : turgor::DefaultCellPolicies {
+  using Bending = turgor::NoBending;
+};
+struct NoContractionPolicies : turgor::DefaultCellPolicies {
+  using Contraction = turgor::NoContraction;
+};
+struct NoOsmosisPolicies : turgor::DefaultCellPolicies {
+  using MassTransfer = turgor::NoMassTransfer;
+};
+struct NoAttractionPolicies : turgor::DefaultCellPolicies {
+  using Attraction = turgor::NoAttraction;
+};
+struct BarePolicies : turgor::DefaultCellPolicies {
+  using Bending = turgor::NoBending;
+  using Contraction = turgor::NoContraction;
+  using MassTransfer = turgor::NoMassTransfer;
+  using Attraction = turgor::NoAttraction;
+};
+
+/// A cell in a dried osmotic state (X/X0 = 0.8), so contraction and osmosis are active.
+template <class Policies>
+turgor::BasicCell<Policies> prepared_cell(int wall_particles) {
+  turgor::BasicCell<Policies> cell(turgor::materials::apple(wall_particles));
+  const double dt = cell.time_step_limits().stable();
+  for (int i = 0; i < 3000; ++i) cell.step(dt);
+  cell.set_fresh_reference();
+  turgor::prepare_dried_state(cell, 0.8, turgor::OsmoticDrying{});
+  const double dried_dt = cell.time_step_limits().stable();  // lighter, contracting wall
+  for (int i = 0; i < 500; ++i) cell.step(dried_dt);
+  return cell;
+}
+
+template <class Policies>
+void cell_step(benchmark::State& state) {
+  auto cell = prepared_cell<Policies>(static_cast<int>(state.range(0)));
+  const double dt = 0.5 * cell.time_step_limits().stable();
+  for (auto _ : state) {
+    cell.step(dt);
+    benchmark::DoNotOptimize(cell.fluid().position.data());
+  }
+  const double particles = static_cast<double>(cell.fluid().size() + 2 * cell.wall().size());
+  state.counters["particles"] = particles;
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      particles * static_cast<double>(state.iterations()) * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(96)->Arg(48)->UseRealTime();
+BENCHMARK(cell_step<NoBendingPolicies>)->Name("cell_step/no_bending")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<NoContractionPolicies>)->Name("cell_step/no_contraction")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<NoOsmosisPolicies>)->Name("cell_step/no_osmosis")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<NoAttractionPolicies>)->Name("cell_step/no_attraction")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<BarePolicies>)->Name("cell_step/none_of_the_four")->Arg(96)->UseRealTime();
