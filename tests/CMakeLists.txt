@@ -28,3 +28,18 @@ foreach(src IN LISTS TURGOR_TEST_SOURCES)
 endforeach()
 
 add_subdirectory(package)
+
+# Every public header compiles on its own (STYLE.md habit 9): one generated translation unit
+# per header, built as part of the test tree.
+file(GLOB_RECURSE TURGOR_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/turgor/*.hpp)
+set(header_sources)
+foreach(header IN LISTS TURGOR_PUBLIC_HEADERS)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/include ${header})
+  string(MAKE_C_IDENTIFIER ${rel} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT "#include <${rel}>\n")
+  list(APPEND header_sources ${src})
+endforeach()
+add_library(turgor_header_check OBJECT ${header_sources})
+target_link_libraries(turgor_header_check PRIVATE turgor::turgor)
+turgor_set_warnings(turgor_header_check)
