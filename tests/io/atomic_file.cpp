@@ -1,4 +1,5 @@
 // AtomicFile: content appears only on commit; every failure leaves no file behind.
+#include "../support/scratch_dir.hpp"
 #include "turgor/io/atomic_file.hpp"
 
 #include <doctest/doctest.h>
@@ -20,31 +21,10 @@ namespace fs = std::filesystem;
 using turgor::io::AtomicFile;
 using turgor::io::write_atomically;
 
+using turgor::test::ScratchDir;
+
 namespace {
 
-/// A fresh, empty directory under the system temporary directory, removed afterwards.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::random_device rd;
-    const auto tag = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
-    path = fs::temp_directory_path() / ("turgor_test_atomic_" + std::to_string(tag));
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  [[nodiscard]] std::vector<std::string> listing() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -59,7 +39,7 @@ void spit(const fs::path& p, const std::string& s) {
 }  // namespace
 
 TEST_CASE("commit makes the content appear under the target name") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "state.csv";
   {
     AtomicFile f(target);
@@ -78,7 +58,7 @@ TEST_CASE("commit makes the content appear under the target name") {
 }
 
 TEST_CASE("commit replaces an existing file") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "out.txt";
   spit(target, "old content that is longer than the new one");
   write_atomically(target, [](std::ostream& os) { os << "new"; });
@@ -87,7 +67,7 @@ TEST_CASE("commit replaces an existing file") {
 }
 
 TEST_CASE("destroying an uncommitted file leaves nothing behind") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "never.vtp";
   {
     AtomicFile f(target);
@@ -108,7 +88,7 @@ TEST_CASE("destroying an uncommitted file leaves nothing behind") {
 }
 
 TEST_CASE("a missing directory gives IoError naming the path and creates nothing") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "no_such_dir" / "out.csv";
   bool thrown = false;
   try {
@@ -124,7 +104,7 @@ TEST_CASE("a missing directory gives IoError naming the path and creates nothing
 }
 
 TEST_CASE("an exception in the writer keeps the previous content") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "series.csv";
   write_atomically(target, [](std::ostream& os) { os << "t,x\n0,1\n"; });
   CHECK_THROWS_AS(write_atomically(target,
@@ -146,7 +126,7 @@ TEST_CASE("an exception in the writer keeps the previous content") {
 }
 
 TEST_CASE("a failed stream, a double commit and an unrenamable target throw IoError") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "bad.txt";
   {
     AtomicFile f(target);
@@ -188,7 +168,7 @@ TEST_CASE("a failed stream, a double commit and an unrenamable target throw IoEr
 }
 
 TEST_CASE("simultaneous writers of one target use distinct temporaries") {
-  ScratchDir dir;
+  ScratchDir dir("atomic");
   const fs::path target = dir.path / "shared.txt";
   AtomicFile a(target);
   AtomicFile b(target);

@@ -1,4 +1,5 @@
 // CsvTable: the written text parses back (RFC 4180) to the header and the typed cells.
+#include "../support/scratch_dir.hpp"
 #include "turgor/io/csv.hpp"
 
 #include <doctest/doctest.h>
@@ -23,6 +24,8 @@
 namespace fs = std::filesystem;
 using turgor::io::CsvCell;
 using turgor::io::CsvTable;
+
+using turgor::test::ScratchDir;
 
 namespace {
 
@@ -91,21 +94,6 @@ double to_double(const std::string& s) {
   return x;
 }
 
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::random_device rd;
-    const auto tag = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
-    path = fs::temp_directory_path() / ("turgor_test_csv_" + std::to_string(tag));
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-};
 
 }  // namespace
 
@@ -205,7 +193,7 @@ TEST_CASE("header fields are quoted when needed") {
 }
 
 TEST_CASE("write goes through a file and back") {
-  ScratchDir dir;
+  ScratchDir dir("csv");
   CsvTable t({"t", "area"});
   t.add_row({0.0, 1.25e-9});
   t.add_row({10.0, std::nullopt});

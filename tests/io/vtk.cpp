@@ -1,5 +1,6 @@
 // VTK XML writers: the files are well-formed XML with the structure ParaView expects, and
 // the arrays read back to the values written.
+#include "../support/scratch_dir.hpp"
 #include "turgor/io/vtk.hpp"
 
 #include <doctest/doctest.h>
@@ -28,27 +29,10 @@ namespace fs = std::filesystem;
 using turgor::Vec2;
 using turgor::io::PolyData;
 
+using turgor::test::ScratchDir;
+
 namespace {
 
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::random_device rd;
-    const auto tag = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
-    path = fs::temp_directory_path() / ("turgor_test_vtk_" + std::to_string(tag));
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  [[nodiscard]] std::size_t entries() const {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(path), fs::directory_iterator{}));
-  }
-};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -227,7 +211,7 @@ PolyData sample() {
 }  // namespace
 
 TEST_CASE("vtp: structure, counts, cells and arrays read back") {
-  ScratchDir dir;
+  ScratchDir dir("vtk");
   const fs::path p = dir.path / "cell_0001.vtp";
   const PolyData d = sample();
   turgor::io::write_vtp(p, d);
@@ -300,7 +284,7 @@ TEST_CASE("vtp: structure, counts, cells and arrays read back") {
 }
 
 TEST_CASE("vtp: without vertex cells, polylines or arrays") {
-  ScratchDir dir;
+  ScratchDir dir("vtk");
   PolyData d;
   d.points = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)};
   d.polylines = {{0, 1, 2, 0}};
@@ -329,7 +313,7 @@ TEST_CASE("vtp: without vertex cells, polylines or arrays") {
 }
 
 TEST_CASE("vtp: invalid data throws ParameterError naming the array, writes nothing") {
-  ScratchDir dir;
+  ScratchDir dir("vtk");
   const fs::path p = dir.path / "bad.vtp";
   const auto parameter_of = [&p](const PolyData& d) -> std::string {
     try {
@@ -391,7 +375,7 @@ TEST_CASE("vtp: invalid data throws ParameterError naming the array, writes noth
 }
 
 TEST_CASE("pvd collection is well formed") {
-  ScratchDir dir;
+  ScratchDir dir("vtk");
   const fs::path p = dir.path / "series.pvd";
   const std::vector<std::pair<double, std::string>> steps = {
       {0.0, "cell_0000.vtp"}, {0.5, "cell_0001.vtp"}, {1e3, "sub/cell \"2\" & more.vtp"}};
