@@ -253,6 +253,12 @@ class BasicCell {
     compute_rates();
   }
 
+  /// Moves every particle by `shift` [m] (a rigid translation; rates are not recomputed).
+  void translate(const Vec2& shift) {
+    for (Vec2& x : fluid_.position) x += shift;
+    for (Vec2& x : wall_.position) x += shift;
+  }
+
   // ---- diagnostics ---------------------------------------------------------------------
   /// Signed shoelace area of the wall polygon [m^2] (positive: counter-clockwise).
   [[nodiscard]] double polygon_area() const noexcept {

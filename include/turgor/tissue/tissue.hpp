@@ -1,0 +1,293 @@
+#pragma once
+/// \file
+/// A tissue: cells on a hexagonal lattice glued by pectin springs (paper §8.3, A.21-A.22).
+///
+/// Each cell keeps its own fluid and its own per-cell neighbour search: fluid only ever sees
+/// its own cell. Cells meet only through wall particles:
+///   A.21  pectin: a linear spring F = -k_pectin (|x_km| - g_km) x_km/|x_km| between each pair
+///         of initially adjacent wall particles of two neighbouring cells (rest length g_km =
+///         their initial distance, the pectin layer thickness; see tissue/layout.hpp for the
+///         pairing rule);
+///   A.22  contact: LJ repulsion (the A.6 law) between a wall particle and the wall segments
+///         of other cells, found by one tissue-level neighbour search, with r0 = the pectin
+///         thickness g, so the fresh tissue (walls g apart) is not pre-stressed.
+/// The tissue is a KickDriftSystem: the integrator sequences it like a single cell.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "turgor/cell/cell.hpp"
+#include "turgor/cell/drying.hpp"
+#include "turgor/cell/relaxation.hpp"
+#include "turgor/core/error.hpp"
+#include "turgor/neighbors/cell_list.hpp"
+#include "turgor/tissue/case_hardening.hpp"
+#include "turgor/tissue/layout.hpp"
+#include "turgor/wall/lennard_jones.hpp"
+
+namespace turgor {
+
+/// Parameters of the middle lamella between cells.
+struct TissueParameters {
+  /// g [m]: gap between the walls of neighbouring cells, the pectin springs' rest length and
+  /// the A.22 contact length. Chosen: 2 um, thicker than a real middle lamella (0.1-1 um) so
+  /// that, with the segment midpoints, the contact closes the gaps of a 96-particle wall.
+  double pectin_thickness = 2.0e-6;
+  double pectin_stiffness_ratio = 0.1;  ///< k_pectin / k_w, k_w the wall's axial stiffness at lambda = 1
+  double contact_strength_ratio = 1.0;  ///< f0 of A.22 / f0 of the cell's fluid-wall contact
+
+  void validate() const {
+    detail::require_positive("pectin_thickness g [m]", pectin_thickness);
+    detail::require_non_negative("pectin_stiffness_ratio (k_pectin/k_w)", pectin_stiffness_ratio);
+    detail::require_non_negative("contact_strength_ratio (A.22)", contact_strength_ratio);
+  }
+};
+
+template <class CellPolicies = DefaultCellPolicies>
+class BasicTissue {
+ public:
+  using CellType = BasicCell<CellPolicies>;
+  using Integrator = typename CellPolicies::Integrator;
+
+  /// Builds every cell of `layout` as the initial hexagon of `cell` at its lattice centre.
+  /// The layout's pitch must leave the gap g (build it with lattice_pitch(perimeter, g)).
+  BasicTissue(const CellParameters& cell, const TissueLayout& layout, const TissueParameters& tp = {})
+      : params_(cell), tissue_(tp), layout_(layout) {
+    tp.validate();
+    cells_.reserve(layout.centres.size());
+    for (const Vec2& c : layout.centres) cells_.emplace_back(cell, c);
+    bonds_ = pectin_bonds(layout, cell.hexagon_perimeter, cell.wall_particles, tp.pectin_thickness);
+    const DerivedNumerics& d = cells_.front().numerics();
+    pectin_stiffness_ = tp.pectin_stiffness_ratio * d.wall_stiffness;
+    contact_strength_ = tp.contact_strength_ratio * d.contact_strength;
+    const std::size_t nw = cells_.front().wall().size();
+    wall_points_.resize(cells_.size() * nw);
+    compute_rates();
+  }
+
+  // ---- KickDriftSystem ---------------------------------------------------------------
+  void kick(double dt) {
+    for (CellType& c : cells_) c.kick(dt);
+  }
+  void drift(double dt) {
+    for (CellType& c : cells_) c.drift(dt);
+  }
+  void store_rates() {
+    for (CellType& c : cells_) c.store_rates();
+  }
+  void kick_rate_change(double dt) {
+    for (CellType& c : cells_) c.kick_rate_change(dt);
+  }
+  void compute_rates();
+  void step(double dt) {
+    Integrator{}.step(*this, dt);
+    ++steps_;
+  }
+
+  // ---- access ------------------------------------------------------------------------
+  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  [[nodiscard]] const CellType& cell(std::size_t id) const { return cells_.at(id); }
+  [[nodiscard]] CellType& cell(std::size_t id) { return cells_.at(id); }
+  [[nodiscard]] const std::vector<CellType>& cells() const noexcept { return cells_; }
+  [[nodiscard]] const TissueLayout& layout() const noexcept { return layout_; }
+  [[nodiscard]] const std::vector<PectinBond>& bonds() const noexcept { return bonds_; }
+  [[nodiscard]] const CellParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const TissueParameters& tissue_parameters() const noexcept { return tissue_; }
+  [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
+  [[nodiscard]] double pectin_stiffness() const noexcept { return pectin_stiffness_; }
+
+  /// Sum of the cells' wall-polygon areas [m^2] (the relaxation's area criterion).
+  [[nodiscard]] double polygon_area() const noexcept {
+    double a = 0.0;
+    for (const CellType& c : cells_) a += std::abs(c.polygon_area());
+    return a;
+  }
+  [[nodiscard]] double kinetic_energy() const noexcept {
+    double e = 0.0;
+    for (const CellType& c : cells_) e += c.kinetic_energy();
+    return e;
+  }
+  /// Current length of every pectin bond [m], in bond order.
+  [[nodiscard]] std::vector<double> bond_lengths() const {
+    std::vector<double> l;
+    l.reserve(bonds_.size());
+    for (const PectinBond& b : bonds_) l.push_back((wall_x(b.cell_a, b.particle_a) - wall_x(b.cell_b, b.particle_b)).norm());
+    return l;
+  }
+  /// Number of wall particles of any cell that lie inside another cell's wall polygon.
+  [[nodiscard]] std::size_t interpenetrations() const {
+    std::size_t n = 0;
+    for (std::size_t a = 0; a < cells_.size(); ++a) {
+      const std::span<const Vec2> poly(cells_[a].wall().position);
+      for (std::size_t b : neighbours_of(a)) {
+        for (const Vec2& x : cells_[b].wall().position)
+          if (geometry::contains(poly, x)) ++n;
+      }
+    }
+    return n;
+  }
+
+  /// Stable-step limits: the most restrictive over cells, plus the pectin spring (folded into
+  /// wall_spring) and the cell-cell contact.
+  [[nodiscard]] TimeStepLimits time_step_limits() const {
+    TimeStepLimits t = cells_.front().time_step_limits();
+    double m_min = cells_.front().wall().mass;
+    for (const CellType& c : cells_) {
+      const TimeStepLimits u = c.time_step_limits();
+      t.acoustic = std::min(t.acoustic, u.acoustic);
+      t.viscous = std::min(t.viscous, u.viscous);
+      t.wall_spring = std::min(t.wall_spring, u.wall_spring);
+      t.dashpot = std::min(t.dashpot, u.dashpot);
+      t.contact = std::min(t.contact, u.contact);
+      m_min = std::min(m_min, c.wall().mass);
+    }
+    if (pectin_stiffness_ > 0.0)
+      t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + wall_stiffness_max())));
+    if (contact_strength_ > 0.0) {
+      const LennardJonesRepulsion lj(contact_strength_, tissue_.pectin_thickness);
+      t.contact = std::min(t.contact, TimeStepLimits::spring_factor * std::sqrt(m_min / lj.stiffness(0.9)));
+    }
+    return t;
+  }
+
+  /// Records every cell's relaxed fresh state (see BasicCell::set_fresh_reference).
+  void set_fresh_reference() {
+    for (CellType& c : cells_) c.set_fresh_reference();
+  }
+
+  /// Prepares every cell for the boundary state X/X0 = x under `profile` (each cell dries the
+  /// fraction of its layer) with drying method `method`. Each cell's particles move affinely
+  /// about its own centroid (cell/drying.hpp); where that rescales, the cell centres also move
+  /// toward the tissue centroid by the mean factor so neighbouring walls stay close.
+  template <DryingMethod M>
+  void prepare_dried_state(double x, const CaseHardeningProfile& profile, const M& method) {
+    const std::vector<double> xs = cell_moistures(profile, layout_.layer, x);
+    Vec2 tissue_centre = Vec2::Zero();
+    std::vector<Vec2> before(cells_.size());
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      before[i] = geometry::centroid(std::span<const Vec2>(cells_[i].wall().position));
+      tissue_centre += before[i];
+    }
+    tissue_centre /= static_cast<double>(cells_.size());
+    double mean_scale = 0.0;
+    std::vector<double> scale(cells_.size());
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      const double a0 = std::abs(cells_[i].polygon_area());
+      turgor::prepare_dried_state(cells_[i], xs[i], method);
+      scale[i] = std::sqrt(std::abs(cells_[i].polygon_area()) / a0);
+      mean_scale += scale[i];
+    }
+    mean_scale /= static_cast<double>(cells_.size());
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      const Vec2 shift = (tissue_centre + mean_scale * (before[i] - tissue_centre)) - before[i];
+      if (shift.squaredNorm() > 0.0) cells_[i].translate(shift);
+    }
+    boundary_x_ = x;
+    compute_rates();
+  }
+
+  /// X/X0 of the boundary state last prepared (1 for the fresh tissue).
+  [[nodiscard]] double boundary_moisture() const noexcept { return boundary_x_; }
+
+ private:
+  [[nodiscard]] const Vec2& wall_x(int cell_id, int particle) const {
+    return cells_[static_cast<std::size_t>(cell_id)].wall().position[static_cast<std::size_t>(particle)];
+  }
+  [[nodiscard]] std::vector<std::size_t> neighbours_of(std::size_t id) const {
+    std::vector<std::size_t> out;
+    for (int n : layout_.neighbours[id]) out.push_back(static_cast<std::size_t>(n));
+    return out;
+  }
+  [[nodiscard]] double wall_stiffness_max() const noexcept {
+    return cells_.front().numerics().wall_stiffness;
+  }
+
+  CellParameters params_;
+  TissueParameters tissue_;
+  TissueLayout layout_;
+  std::vector<CellType> cells_;
+  std::vector<PectinBond> bonds_;
+  CellList wall_search_;
+  std::vector<Vec2> wall_points_;
+  double pectin_stiffness_ = 0.0;
+  double contact_strength_ = 0.0;
+  double boundary_x_ = 1.0;
+  std::size_t steps_ = 0;
+};
+
+template <class CellPolicies>
+void BasicTissue<CellPolicies>::compute_rates() {
+  for (CellType& c : cells_) c.compute_rates();
+  const std::size_t nw = cells_.front().wall().size();
+  // Pectin springs (A.21).
+  for (const PectinBond& b : bonds_) {
+    CellType& ca = cells_[static_cast<std::size_t>(b.cell_a)];
+    CellType& cb = cells_[static_cast<std::size_t>(b.cell_b)];
+    const auto ka = static_cast<std::size_t>(b.particle_a), kb = static_cast<std::size_t>(b.particle_b);
+    const Vec2 d = ca.wall().position[ka] - cb.wall().position[kb];
+    const double len = d.norm();
+    if (!(len > 0.0)) continue;
+    const Vec2 f = (-pectin_stiffness_ * (len - b.rest_length) / len) * d;  // on a
+    ca.wall().acceleration[ka] += f / ca.wall().mass;
+    cb.wall().acceleration[kb] -= f / cb.wall().mass;
+  }
+  // Cell-cell contact (A.22): LJ repulsion between a wall particle and the nearest point of
+  // each wall segment of another cell. Point-to-segment distance (not particle-to-particle) so
+  // that a wall cannot slip between the particles of another: with point pairs only, the
+  // shared walls of a coarse (48-particle) tissue passed through each other. One search over
+  // all wall particles with cutoff g + the longest segment finds every particle within g of
+  // a segment through the pair (particle, segment start).
+  if (contact_strength_ <= 0.0) return;
+  const std::size_t nc = cells_.size();
+  double longest = 0.0;
+  for (std::size_t i = 0; i < nc; ++i) {
+    const auto& w = cells_[i].wall();
+    std::copy(w.position.begin(), w.position.end(), wall_points_.begin() + static_cast<std::ptrdiff_t>(i * nw));
+    for (std::size_t k = 0; k < nw; ++k)
+      longest = std::max(longest, (w.position[(k + 1) % nw] - w.position[k]).squaredNorm());
+  }
+  const double g = tissue_.pectin_thickness;
+  const LennardJonesRepulsion lj(contact_strength_, g);
+  wall_search_.build(std::span<const Vec2>(wall_points_.data(), nc * nw), g + std::sqrt(longest));
+  // Particle p of cell cp against segment (s, s+1) of cell cs.
+  const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) {
+    CellType& a = cells_[cp];
+    CellType& b = cells_[cs];
+    const Vec2& x = a.wall().position[p];
+    const Vec2& s0 = b.wall().position[s];
+    const Vec2& s1 = b.wall().position[(s + 1) % nw];
+    const Vec2 e = s1 - s0;
+    const double t = std::clamp((x - s0).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    if (t <= 0.0) return;  // nearest point is the segment start: the previous segment's end
+    const Vec2 d = x - (s0 + t * e);
+    const double f = lj.factor(d.squaredNorm());
+    if (f == 0.0) return;
+    const Vec2 force = f * d;  // on the particle; the reaction acts at the nearest point
+    a.wall().acceleration[p] += force / a.wall().mass;
+    b.wall().acceleration[s] -= ((1.0 - t) / b.wall().mass) * force;
+    b.wall().acceleration[(s + 1) % nw] -= (t / b.wall().mass) * force;
+  };
+  wall_search_.for_each_pair(std::span<const Vec2>(wall_points_.data(), nc * nw),
+                             [&](int i, int j, const Vec2&, double) {
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+    const std::size_t ci = ui / nw, cj = uj / nw;
+    if (ci == cj) return;  // same cell: its own non-bonded repulsion handles it
+    contact(ci, ui % nw, cj, uj % nw);
+    contact(cj, uj % nw, ci, ui % nw);
+  });
+}
+
+/// The paper's tissue of paper cells.
+using Tissue = BasicTissue<DefaultCellPolicies>;
+
+/// E_ref of a tissue: the sum of its cells' (relaxation.hpp).
+template <class CellPolicies>
+[[nodiscard]] double reference_energy(const BasicTissue<CellPolicies>& t) {
+  double e = 0.0;
+  for (const auto& c : t.cells()) e += reference_energy(c);
+  return e;
+}
+
+}  // namespace turgor
