@@ -64,6 +64,7 @@ class BasicTissue {
     contact_strength_ = tp.contact_strength_ratio * d.contact_strength;
     const std::size_t nw = cells_.front().wall().size();
     wall_points_.resize(cells_.size() * nw);
+    scale_.assign(cells_.size(), 1.0);
     compute_rates();
   }
 
@@ -146,7 +147,8 @@ class BasicTissue {
     if (pectin_stiffness_ > 0.0)
       t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + wall_stiffness_max())));
     if (contact_strength_ > 0.0) {
-      const LennardJonesRepulsion lj(contact_strength_, tissue_.pectin_thickness);
+      const double min_scale = *std::min_element(scale_.begin(), scale_.end());
+      const LennardJonesRepulsion lj(contact_strength_, tissue_.pectin_thickness * min_scale);
       t.contact = std::min(t.contact, TimeStepLimits::spring_factor * std::sqrt(m_min / lj.stiffness(0.9)));
     }
     return t;
@@ -154,7 +156,11 @@ class BasicTissue {
 
   /// Records every cell's relaxed fresh state (see BasicCell::set_fresh_reference).
   void set_fresh_reference() {
-    for (CellType& c : cells_) c.set_fresh_reference();
+    fresh_area_.clear();
+    for (CellType& c : cells_) {
+      c.set_fresh_reference();
+      fresh_area_.push_back(std::abs(c.polygon_area()));
+    }
   }
 
   /// Prepares every cell for the boundary state X/X0 = x under `profile` (each cell dries the
@@ -211,6 +217,8 @@ class BasicTissue {
   std::vector<PectinBond> bonds_;
   CellList wall_search_;
   std::vector<Vec2> wall_points_;
+  std::vector<double> fresh_area_;  // per cell [m^2], empty until set_fresh_reference
+  std::vector<double> scale_;       // per cell: sqrt(A / A_fresh), 1 before the fresh state
   double pectin_stiffness_ = 0.0;
   double contact_strength_ = 0.0;
   double boundary_x_ = 1.0;
@@ -221,6 +229,15 @@ template <class CellPolicies>
 void BasicTissue<CellPolicies>::compute_rates() {
   for (CellType& c : cells_) c.compute_rates();
   const std::size_t nw = cells_.front().wall().size();
+  // Length scale of each cell against its relaxed fresh state (1 until that is recorded): the
+  // pectin rest length and the contact length of a pair follow the mean of its two cells,
+  // as every LJ length inside a cell follows D/D0 (DESIGN.md §5.6). A dried state starts
+  // from a tissue rescaled about its centroid; fixed lengths would start it with every bond
+  // compressed to the rescale factor (0.55 g at X/X0 = 0.3) and blew it up.
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    scale_[i] = fresh_area_.empty() ? 1.0
+                                    : std::sqrt(std::abs(cells_[i].polygon_area()) / fresh_area_[i]);
+  }
   // Pectin springs (A.21).
   for (const PectinBond& b : bonds_) {
     CellType& ca = cells_[static_cast<std::size_t>(b.cell_a)];
@@ -229,7 +246,9 @@ void BasicTissue<CellPolicies>::compute_rates() {
     const Vec2 d = ca.wall().position[ka] - cb.wall().position[kb];
     const double len = d.norm();
     if (!(len > 0.0)) continue;
-    const Vec2 f = (-pectin_stiffness_ * (len - b.rest_length) / len) * d;  // on a
+    const double rest = b.rest_length * 0.5 * (scale_[static_cast<std::size_t>(b.cell_a)] +
+                                               scale_[static_cast<std::size_t>(b.cell_b)]);
+    const Vec2 f = (-pectin_stiffness_ * (len - rest) / len) * d;  // on a
     ca.wall().acceleration[ka] += f / ca.wall().mass;
     cb.wall().acceleration[kb] -= f / cb.wall().mass;
   }
@@ -249,8 +268,9 @@ void BasicTissue<CellPolicies>::compute_rates() {
       longest = std::max(longest, (w.position[(k + 1) % nw] - w.position[k]).squaredNorm());
   }
   const double g = tissue_.pectin_thickness;
-  const LennardJonesRepulsion lj(contact_strength_, g);
-  wall_search_.build(std::span<const Vec2>(wall_points_.data(), nc * nw), g + std::sqrt(longest));
+  const double max_scale = *std::max_element(scale_.begin(), scale_.end());
+  wall_search_.build(std::span<const Vec2>(wall_points_.data(), nc * nw),
+                     g * max_scale + std::sqrt(longest));
   // Particle p of cell cp against segment (s, s+1) of cell cs.
   const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) {
     CellType& a = cells_[cp];
@@ -262,8 +282,10 @@ void BasicTissue<CellPolicies>::compute_rates() {
     const double t = std::clamp((x - s0).dot(e) / e.squaredNorm(), 0.0, 1.0);
     if (t <= 0.0) return;  // nearest point is the segment start: the previous segment's end
     const Vec2 d = x - (s0 + t * e);
-    const double f = lj.factor(d.squaredNorm());
-    if (f == 0.0) return;
+    const double r0 = g * 0.5 * (scale_[cp] + scale_[cs]);
+    const double r2 = d.squaredNorm();
+    if (r2 >= r0 * r0 || r2 <= 0.0) return;
+    const double f = contact_strength_ * turgor::detail::lj84(r0, r2);
     const Vec2 force = f * d;  // on the particle; the reaction acts at the nearest point
     a.wall().acceleration[p] += force / a.wall().mass;
     b.wall().acceleration[s] -= ((1.0 - t) / b.wall().mass) * force;

@@ -1,0 +1,328 @@
+// case_hardening_study: the paper's four-material study (Sections 2.2-3.5, Figs. 5-24).
+//
+// For each material the 23-cell tissue is relaxed fresh once; both conditions (uniform and
+// case hardened: layers 0/1/2 dry 100/87.5/75 % of the boundary's moisture loss) start from
+// that fresh state and step through the boundary states X/X0, each state relaxing from the
+// previous equilibrium. Per-cell metrics go to DIR/study.csv, per-layer means of each cell's
+// ratio to its own fresh state to DIR/summary.csv, snapshots to DIR/snapshots (ParaView .vtp +
+// .pvd, OVITO extended XYZ) and figures to DIR/figures (matplotlib, scripts/plot_study.py).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <turgor/materials/materials.hpp>
+#include <turgor/turgor.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  fs::path out = "study";
+  std::string resolution = "paper";
+  std::vector<std::string> materials{"apple", "potato", "carrot", "grape"};
+  std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
+  std::string method = "fixed_mass";
+  std::size_t max_steps = 400000;
+  bool figures = true;
+};
+
+int wall_particles_for(const std::string& resolution) {
+  if (resolution == "coarse") return 48;
+  if (resolution == "fine") return 192;
+  return 96;
+}
+
+/// One cell's measured state.
+struct CellRow {
+  std::string material, condition;
+  double boundary_x = 1.0, cell_x = 1.0;
+  int cell_id = 0, layer = 0;
+  turgor::geometry::ShapeMetrics shape{};
+  double turgor_pa = 0.0, density_error = 0.0, fluid_fill = 1.0;
+  std::size_t escaped = 0, steps = 0;
+  bool converged = true;
+  turgor::Vec2 centroid = turgor::Vec2::Zero();
+};
+
+std::string tag(double x) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
+/// Writes the tissue as one .vtp (cell id, layer, X/X0, kind per particle; wall outlines as
+/// polylines) and appends a frame to an extended-XYZ stream.
+void write_snapshot(const turgor::Tissue& t, const std::vector<double>& xs, const fs::path& vtp,
+                    std::ostringstream& xyz, double boundary_x) {
+  turgor::io::PolyData pd;
+  std::vector<std::int32_t> kind, cell_id, layer;
+  std::vector<double> moisture, pressure;
+  std::size_t total = 0;
+  for (const auto& c : t.cells()) total += c.fluid().size() + c.wall().size();
+  xyz << total << "\n"
+      << "Properties=species:S:1:pos:R:2:cell_id:I:1:layer:I:1:x_over_x0:R:1:pressure_kPa:R:1 "
+      << "boundary_x_over_x0=" << boundary_x << " units=um\n";
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto& c = t.cell(i);
+    const int lay = t.layout().layer[i];
+    const auto add = [&](const turgor::Vec2& x, int k, double p) {
+      pd.points.push_back(x);
+      kind.push_back(k);
+      cell_id.push_back(static_cast<std::int32_t>(i));
+      layer.push_back(lay);
+      moisture.push_back(xs[i]);
+      pressure.push_back(p);
+      xyz << (k == 0 ? "F" : "W") << " " << x.x() * 1e6 << " " << x.y() * 1e6 << " " << i << " "
+          << lay << " " << xs[i] << " " << p * 1e-3 << "\n";
+    };
+    for (std::size_t k = 0; k < c.fluid().size(); ++k) add(c.fluid().position[k], 0, c.fluid().pressure[k]);
+    std::vector<std::int32_t> outline;
+    for (std::size_t k = 0; k < c.wall().size(); ++k) {
+      outline.push_back(static_cast<std::int32_t>(pd.points.size()));
+      add(c.wall().position[k], 1, 0.0);
+    }
+    outline.push_back(outline.front());
+    pd.polylines.push_back(outline);
+  }
+  pd.point_ints.emplace_back("kind", kind);  // 0 fluid, 1 wall
+  pd.point_ints.emplace_back("cell_id", cell_id);
+  pd.point_ints.emplace_back("layer", layer);
+  pd.point_scalars.emplace_back("x_over_x0", moisture);
+  pd.point_scalars.emplace_back("pressure_Pa", pressure);
+  pd.field_data.emplace_back("x_over_x0_boundary", std::vector<double>{boundary_x});
+  turgor::io::write_vtp(vtp, pd);
+}
+
+void append_rows(std::vector<CellRow>& rows, const turgor::Tissue& t, const std::string& material,
+                 const std::string& condition, double boundary_x, const std::vector<double>& xs,
+                 std::size_t steps, bool converged) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto& c = t.cell(i);
+    CellRow r;
+    r.material = material;
+    r.condition = condition;
+    r.boundary_x = boundary_x;
+    r.cell_x = xs[i];
+    r.cell_id = static_cast<int>(i);
+    r.layer = t.layout().layer[i];
+    r.shape = c.shape();
+    r.turgor_pa = c.mean_pressure();
+    r.density_error = c.density_error();
+    r.fluid_fill = c.fluid_fill();
+    r.escaped = c.escaped_fluid_count();
+    r.steps = steps;
+    r.converged = converged;
+    r.centroid = turgor::geometry::centroid(std::span<const turgor::Vec2>(c.wall().position));
+    rows.push_back(r);
+  }
+}
+
+void write_study(const std::vector<CellRow>& rows, const fs::path& path) {
+  turgor::io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_cell",
+                              "cell_id", "layer", "area_um2", "perimeter_um", "feret_um",
+                              "roundness", "elongation", "compactness", "turgor_kpa", "solidity",
+                              "concave_vertices", "converged", "steps", "density_error",
+                              "fluid_fill", "escaped_fluid", "centroid_x_um", "centroid_y_um"});
+  for (const CellRow& r : rows) {
+    const auto& s = r.shape;
+    table.add_row({r.material, r.condition, r.boundary_x, r.cell_x, r.cell_id, r.layer,
+                   s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
+                   s.elongation, s.compactness, r.turgor_pa * 1e-3, s.solidity, s.concave_vertices,
+                   r.converged, r.steps, r.density_error, r.fluid_fill, r.escaped,
+                   r.centroid.x() * 1e6, r.centroid.y() * 1e6});
+  }
+  table.write(path);
+}
+
+/// Per material x condition x state, for all cells and per layer: the mean of each cell's ratio
+/// to its own fresh state (solidity: the mean itself).
+void write_summary(const std::vector<CellRow>& rows, const fs::path& path) {
+  turgor::io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_mean",
+                              "layer", "A_A0", "D_D0", "P_P0", "R_R0", "EL_EL0", "C_C0", "solidity"});
+  std::map<std::tuple<std::string, std::string, int>, const CellRow*> fresh;
+  for (const CellRow& r : rows)
+    if (r.boundary_x == 1.0) fresh[{r.material, r.condition, r.cell_id}] = &r;
+  // group keys in first-seen order
+  std::vector<std::tuple<std::string, std::string, double>> groups;
+  for (const CellRow& r : rows) {
+    const auto key = std::make_tuple(r.material, r.condition, r.boundary_x);
+    if (std::find(groups.begin(), groups.end(), key) == groups.end()) groups.push_back(key);
+  }
+  for (const auto& [material, condition, bx] : groups) {
+    std::vector<const CellRow*> members;
+    int max_layer = 0;
+    for (const CellRow& r : rows)
+      if (r.material == material && r.condition == condition && r.boundary_x == bx) {
+        members.push_back(&r);
+        max_layer = std::max(max_layer, r.layer);
+      }
+    double xmean = 0.0;
+    for (const CellRow* r : members) xmean += r->cell_x;
+    xmean /= static_cast<double>(members.size());
+    for (int layer = -1; layer <= max_layer; ++layer) {
+      double a = 0, d = 0, p = 0, rr = 0, el = 0, c = 0, sol = 0;
+      int n = 0;
+      for (const CellRow* r : members) {
+        if (layer >= 0 && r->layer != layer) continue;
+        const CellRow& f = *fresh.at({material, condition, r->cell_id});
+        a += r->shape.area / f.shape.area;
+        d += r->shape.feret_diameter / f.shape.feret_diameter;
+        p += r->shape.perimeter / f.shape.perimeter;
+        rr += r->shape.roundness / f.shape.roundness;
+        el += r->shape.elongation / f.shape.elongation;
+        c += r->shape.compactness / f.shape.compactness;
+        sol += r->shape.solidity;
+        ++n;
+      }
+      if (n == 0) continue;
+      const double k = 1.0 / n;
+      table.add_row({material, condition, bx, xmean,
+                     layer < 0 ? std::string("all") : std::to_string(layer), a * k, d * k, p * k,
+                     rr * k, el * k, c * k, sol * k});
+    }
+  }
+  table.write(path);
+}
+
+template <class Method>
+int run(const Options& opt, const Method& method) {
+  using clock = std::chrono::steady_clock;
+  const auto started = clock::now();
+  const int nw = wall_particles_for(opt.resolution);
+  fs::create_directories(opt.out / "snapshots");
+  fs::create_directories(opt.out / "figures");
+  std::vector<double> dried;
+  for (double x : opt.states)
+    if (x < 1.0) dried.push_back(x);
+  std::sort(dried.begin(), dried.end(), std::greater<>());
+  const std::size_t total_states = opt.materials.size() * (1 + 2 * dried.size());
+  std::size_t done_states = 0;
+  const auto progress = [&](const std::string& what) {
+    const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
+    const double left = done_states > 0 ? elapsed / static_cast<double>(done_states) *
+                                              static_cast<double>(total_states - done_states)
+                                        : NAN;
+    std::fprintf(stderr, "[%zu/%zu states, %.0f s elapsed, ~%.0f s left] %s\n", done_states,
+                 total_states, elapsed, left, what.c_str());
+  };
+
+  std::vector<CellRow> rows;
+  bool all_converged = true;
+  for (const std::string& name : opt.materials) {
+    const turgor::materials::Material m = turgor::materials::material(name, nw);
+    const turgor::TissueLayout layout = turgor::paper_tissue_layout(
+        turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
+    turgor::Tissue fresh(m.cell, layout, m.tissue);
+    turgor::RelaxationSettings settings;
+    settings.max_steps = opt.max_steps;
+    std::string current;
+    settings.observer = [&](const turgor::RelaxationProgress& p) {
+      if (p.steps % 20000 == 0)
+        std::fprintf(stderr, "    %s: step %zu, dt %.2f ns, area drift %.1e, KE %.1e\n",
+                     current.c_str(), p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy);
+    };
+    const auto relax = [&](turgor::Tissue& t, const std::string& what) {
+      current = what;
+      progress(what);
+      try {
+        const auto r = turgor::relax(t, settings);
+        ++done_states;
+        return std::make_pair(r.steps, true);
+      } catch (const turgor::ConvergenceError& e) {
+        std::fprintf(stderr, "    %s: %s\n", what.c_str(), e.what());
+        ++done_states;
+        return std::make_pair(e.steps(), false);
+      }
+    };
+    const std::vector<double> ones(fresh.size(), 1.0);
+    const auto [fresh_steps, fresh_ok] = relax(fresh, name + " fresh");
+    all_converged = all_converged && fresh_ok;
+    fresh.set_fresh_reference();
+    for (const std::string condition : {"uniform", "case_hardened"}) {
+      const turgor::CaseHardeningProfile profile =
+          condition == std::string("uniform") ? turgor::CaseHardeningProfile{{1.0}}
+                                              : turgor::CaseHardeningProfile{};
+      std::ostringstream xyz;
+      std::vector<std::pair<double, std::string>> series;
+      const std::string stem = name + "_" + condition;
+      append_rows(rows, fresh, name, condition, 1.0, ones, fresh_steps, fresh_ok);
+      write_snapshot(fresh, ones, opt.out / "snapshots" / (stem + "_1.00.vtp"), xyz, 1.0);
+      series.emplace_back(1.0, stem + "_1.00.vtp");
+      turgor::Tissue t = fresh;
+      for (double x : dried) {
+        t.prepare_dried_state(x, profile, method);
+        const auto [steps, ok] = relax(t, name + " " + condition + " X/X0 = " + tag(x));
+        all_converged = all_converged && ok;
+        const std::vector<double> xs = turgor::cell_moistures(profile, layout.layer, x);
+        append_rows(rows, t, name, condition, x, xs, steps, ok);
+        write_snapshot(t, xs, opt.out / "snapshots" / (stem + "_" + tag(x) + ".vtp"), xyz, x);
+        series.emplace_back(x, stem + "_" + tag(x) + ".vtp");
+        write_study(rows, opt.out / "study.csv");  // finished states are kept as they come
+      }
+      turgor::io::write_pvd(opt.out / "snapshots" / (stem + ".pvd"), series);
+      turgor::io::write_atomically(opt.out / "snapshots" / (stem + ".xyz"),
+                                   [&](std::ostream& o) { o << xyz.str(); });
+    }
+  }
+  write_study(rows, opt.out / "study.csv");
+  write_summary(rows, opt.out / "summary.csv");
+  const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
+  std::fprintf(stderr, "case_hardening_study: %zu states in %.0f s; wrote %s\n", done_states,
+               elapsed, opt.out.c_str());
+  if (opt.figures) {
+    const fs::path script = fs::path(TURGOR_SCRIPTS_DIR) / "plot_study.py";
+    if (fs::exists("/usr/bin/python3") && fs::exists(script)) {
+      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + opt.out.string() + "'";
+      if (std::system(cmd.c_str()) != 0)
+        std::fprintf(stderr, "case_hardening_study: the figure script failed (python3-matplotlib?)\n");
+    } else {
+      std::fprintf(stderr, "case_hardening_study: no /usr/bin/python3 or %s: no figures\n", script.c_str());
+    }
+  }
+  return all_converged ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The four-material case-hardening study on the paper's 23-cell tissue"};
+  Options opt;
+  std::string out = opt.out.string();
+  app.add_option("--out", out, "output directory")->capture_default_str();
+  app.add_option("--resolution", opt.resolution, "48 / 96 / 192 wall particles per cell")
+      ->check(CLI::IsMember({"coarse", "paper", "fine"}))
+      ->capture_default_str();
+  app.add_option("--materials", opt.materials, "comma-separated subset of apple,potato,carrot,grape")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"apple", "potato", "carrot", "grape"}));
+  app.add_option("--states", opt.states, "boundary X/X0 states in (0, 1] (1.0 is always computed)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-9, 1.0));
+  app.add_option("--method", opt.method, "drying method")
+      ->check(CLI::IsMember({"osmotic", "fixed_mass"}))
+      ->capture_default_str();
+  app.add_option("--max-steps", opt.max_steps, "step cap per state")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
+  CLI11_PARSE(app, argc, argv);
+  opt.out = out;
+  try {
+    if (opt.method == "osmotic") return run(opt, turgor::OsmoticDrying{});
+    return run(opt, turgor::FixedMassDrying{});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "case_hardening_study: error: %s\n", e.what());
+    return 1;
+  }
+}
