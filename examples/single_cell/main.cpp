@@ -109,6 +109,7 @@ struct Options {
   std::size_t max_steps = 400000;
   double area_tolerance = turgor::RelaxationSettings{}.area_drift_tolerance;
   double ke_tolerance = turgor::RelaxationSettings{}.kinetic_energy_tolerance;
+  double wall_inertia_scale = 1.0;
 };
 
 /// Draws DIR/single_cell.png with scripts/plot_single_cell.py when Debian's Python and
@@ -129,7 +130,9 @@ template <class Method>
 int run(const Method& method, const Options& opt, const std::filesystem::path& out) {
   const int wall_particles = opt.wall_particles;
   using clock = std::chrono::steady_clock;
-  turgor::Cell cell(turgor::materials::apple(wall_particles));
+  turgor::CellParameters params = turgor::materials::apple(wall_particles);
+  params.wall_inertia_scale = opt.wall_inertia_scale;
+  turgor::Cell cell(params);
   std::filesystem::create_directories(out);
   std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n",
                cell.fluid().size(), cell.wall().size(), std::string(Method::name).c_str());
@@ -232,6 +235,10 @@ int main(int argc, char** argv) {
   app.add_option("--ke-tolerance", opt.ke_tolerance,
                  "kinetic energy / (P_T0 A_hex Z0) that counts as converged")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--wall-inertia-scale", opt.wall_inertia_scale,
+                 "relaxation lever: multiply the wall mass (raises the wall's stable dt)")
+      ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
   app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))

@@ -29,6 +29,10 @@ struct CellParameters {
   double beta = 0.5;                ///< beta of A.3 (cylindrical cells)
   double wall_density = 1000.0;     ///< wall material density [kg m^-3] (sets wall inertia only)
   double damping_ratio = 0.5;       ///< gamma as a fraction of the critical damping 2 sqrt(k m)
+  /// Relaxation lever: multiplies the wall particle mass (and gamma with it, as sqrt). The wall
+  /// sets dt (trial-cell.md §3) and inertia does not move an equilibrium, so a scale s > 1
+  /// raises the wall's stable step by sqrt(s) for the same end state (tests/cell/levers.cpp).
+  double wall_inertia_scale = 1.0;
   double bending_scale = 1.0;       ///< k_b as a multiple of the beam value E Z0 T0^3/(6 L0), E = 3G
   double contraction_rigidity = 0.152;  ///< k_wc L0 [N]; A.8's k_wc = this / L0 (resolution-free)
   double contraction_ratio = 0.5;      ///< a/b of A.8
@@ -65,6 +69,7 @@ struct CellParameters {
     detail::require_in_closed("beta (A.3)", beta, 0.0, 1.0);
     detail::require_positive("wall_density [kg/m^3]", wall_density);
     detail::require_non_negative("damping_ratio", damping_ratio);
+    detail::require_in_closed("wall_inertia_scale", wall_inertia_scale, 1e-3, 1e6);
     detail::require_non_negative("bending_scale", bending_scale);
     detail::require_non_negative("contraction_rigidity k_wc L0 [N]", contraction_rigidity);
     detail::require_in_closed("contraction_ratio a/b", contraction_ratio, 0.0, 1.0);
@@ -93,7 +98,7 @@ struct DerivedNumerics {
   double spacing;             ///< dx = L0, fluid lattice spacing [m]
   double smoothing_length;    ///< h0 = smoothing_ratio dx [m]
   double fluid_mass;          ///< rho0 dx^2 Z0 per fluid particle [kg]
-  double wall_mass;           ///< rho_w L0 T0 Z0 per wall particle [kg]
+  double wall_mass;           ///< wall_inertia_scale rho_w L0 T0 Z0 per wall particle [kg]
   double wall_stiffness;      ///< G Z0 T0 f'(1) / L0, axial stiffness at lambda = 1 [N/m]
   double damping;             ///< gamma = damping_ratio 2 sqrt(k m_w) [N s/m]
   double bending_stiffness;   ///< k_b [N m]
@@ -110,7 +115,8 @@ struct DerivedNumerics {
   d.spacing = d.segment_length;
   d.smoothing_length = p.smoothing_ratio * d.spacing;
   d.fluid_mass = p.fluid_density * d.spacing * d.spacing * p.height;
-  d.wall_mass = p.wall_density * d.segment_length * p.wall_thickness * p.height;
+  d.wall_mass =
+      p.wall_inertia_scale * p.wall_density * d.segment_length * p.wall_thickness * p.height;
   const NeoHookeanWall wall(p.shear_modulus, p.height, p.wall_thickness, p.beta);
   d.wall_stiffness = wall.stiffness(1.0, d.segment_length);
   d.damping = p.damping_ratio * 2.0 * std::sqrt(d.wall_stiffness * d.wall_mass);
