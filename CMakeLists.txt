@@ -17,6 +17,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Threads over the cells of a tissue when OpenMP is there; everything works without it.
+option(TURGOR_USE_OPENMP "Parallelise tissue steps over cells with OpenMP when available" ON)
+if(TURGOR_USE_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
 
 # The library: header-only, so an INTERFACE target. Nothing here sets warnings, sanitizers
 # or -march: those belong to the project's own test/bench/example targets (cmake/TurgorWarnings.cmake).
@@ -27,6 +32,11 @@ target_include_directories(turgor INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(turgor INTERFACE Eigen3::Eigen)
+set(TURGOR_WITH_OPENMP OFF)
+if(TURGOR_USE_OPENMP AND OpenMP_CXX_FOUND)
+  target_link_libraries(turgor INTERFACE OpenMP::OpenMP_CXX)
+  set(TURGOR_WITH_OPENMP ON)
+endif()
 
 # Package export: find_package(turgor CONFIG REQUIRED) from an install prefix or the build tree.
 set(TURGOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/turgor)

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <span>
 #include <vector>
 
@@ -69,17 +70,19 @@ class BasicTissue {
   }
 
   // ---- KickDriftSystem ---------------------------------------------------------------
+  // Per-cell work runs in parallel over cells when OpenMP is available. Each cell's update is
+  // serial and touches only that cell, so the result does not depend on the thread count.
   void kick(double dt) {
-    for (CellType& c : cells_) c.kick(dt);
+    for_each_cell([dt](CellType& c) { c.kick(dt); });
   }
   void drift(double dt) {
-    for (CellType& c : cells_) c.drift(dt);
+    for_each_cell([dt](CellType& c) { c.drift(dt); });
   }
   void store_rates() {
-    for (CellType& c : cells_) c.store_rates();
+    for_each_cell([](CellType& c) { c.store_rates(); });
   }
   void kick_rate_change(double dt) {
-    for (CellType& c : cells_) c.kick_rate_change(dt);
+    for_each_cell([dt](CellType& c) { c.kick_rate_change(dt); });
   }
   void compute_rates();
   void step(double dt) {
@@ -198,6 +201,26 @@ class BasicTissue {
   [[nodiscard]] double boundary_moisture() const noexcept { return boundary_x_; }
 
  private:
+  /// Applies f to every cell, in parallel over cells under OpenMP. An exception thrown for one
+  /// cell is rethrown here after the loop (none may leave an OpenMP region).
+  template <class F>
+  void for_each_cell(F&& f) {
+    const auto n = static_cast<std::ptrdiff_t>(cells_.size());
+    std::vector<std::exception_ptr> errors(cells_.size());
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      try {
+        f(cells_[static_cast<std::size_t>(i)]);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+    }
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
   [[nodiscard]] const Vec2& wall_x(int cell_id, int particle) const {
     return cells_[static_cast<std::size_t>(cell_id)].wall().position[static_cast<std::size_t>(particle)];
   }
@@ -227,7 +250,7 @@ class BasicTissue {
 
 template <class CellPolicies>
 void BasicTissue<CellPolicies>::compute_rates() {
-  for (CellType& c : cells_) c.compute_rates();
+  for_each_cell([](CellType& c) { c.compute_rates(); });
   const std::size_t nw = cells_.front().wall().size();
   // Length scale of each cell against its relaxed fresh state (1 until that is recorded): the
   // pectin rest length and the contact length of a pair follow the mean of its two cells,
