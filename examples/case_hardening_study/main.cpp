@@ -18,6 +18,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <turgor/materials/materials.hpp>
@@ -32,7 +33,9 @@ struct Options {
   std::string resolution = "paper";
   std::vector<std::string> materials{"apple", "potato", "carrot", "grape"};
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
-  std::string method = "fixed_mass";
+  // The tissue default is the osmotic reading: fixed-mass tissue states can blow up (walls of
+  // cells rescaled by different factors collide; docs/decisions.md), osmotic ones did not.
+  std::string method = "osmotic";
   std::size_t max_steps = 400000;
   bool figures = true;
 };
@@ -245,6 +248,8 @@ int run(const Options& opt, const Method& method) {
         return std::make_pair(e.steps(), false);
       }
     };
+    // A state that blows up cannot be measured: the condition stops there, is reported, and
+    // the study exits non-zero; what finished before is kept.
     const std::vector<double> ones(fresh.size(), 1.0);
     const auto [fresh_steps, fresh_ok] = relax(fresh, name + " fresh");
     all_converged = all_converged && fresh_ok;
@@ -261,8 +266,18 @@ int run(const Options& opt, const Method& method) {
       series.emplace_back(1.0, stem + "_1.00.vtp");
       turgor::Tissue t = fresh;
       for (double x : dried) {
-        t.prepare_dried_state(x, profile, method);
-        const auto [steps, ok] = relax(t, name + " " + condition + " X/X0 = " + tag(x));
+        std::size_t steps = 0;
+        bool ok = false;
+        try {
+          t.prepare_dried_state(x, profile, method);
+          std::tie(steps, ok) = relax(t, name + " " + condition + " X/X0 = " + tag(x));
+        } catch (const turgor::InstabilityError& e) {
+          std::fprintf(stderr, "    %s %s X/X0 = %s: %s; skipping the rest of this condition\n",
+                       name.c_str(), condition.c_str(), tag(x).c_str(), e.what());
+          all_converged = false;
+          ++done_states;
+          break;
+        }
         all_converged = all_converged && ok;
         const std::vector<double> xs = turgor::cell_moistures(profile, layout.layer, x);
         append_rows(rows, t, name, condition, x, xs, steps, ok);
