@@ -83,7 +83,7 @@ def tissue_figure(folder, material):
                 continue
             cells = read_cells(files[c])
             polys = [p for p, _ in cells]
-            colours = [cmap(0.15 + 0.8 * m) for _, m in cells]
+            colours = [cmap(m) for _, m in cells]
             ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="#1f4d1f", linewidths=0.6))
             if extent is None:
                 xs = [x for p in polys for x, _ in p]
@@ -96,7 +96,7 @@ def tissue_figure(folder, material):
             ax.set_title(f"boundary X/X0 = {x}", fontsize=8)
         axes[r][0].set_ylabel(condition.replace("_", " "))
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
-    fig.colorbar(sm, ax=axes, shrink=0.6, label="cell X/X0 (colour scale 0.15 + 0.8 X/X0)")
+    fig.colorbar(sm, ax=axes, shrink=0.6, label="cell X/X0")
     fig.suptitle(f"{material}: 23-cell tissue drying, uniform vs case hardened "
                  f"({extent[1] - extent[0]:.0f} um across)", fontsize=10)
     save(fig, os.path.join(folder, "figures", f"{material}_tissue.png"))
