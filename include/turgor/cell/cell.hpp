@@ -455,13 +455,13 @@ void BasicCell<Policies>::compute_rates() {
   const double support2 = support * support;
   neighbors_.build(std::span<const Vec2>(points_), cutoff);
 
-  const int inf = static_cast<int>(nf);
-  const int inw = static_cast<int>(nw);
+  const int n_fluid = static_cast<int>(nf);
+  const int n_wall = static_cast<int>(nw);
   const double mu = params_.viscosity;
   std::vector<Vec2>& fx = force_wall_;
 
   neighbors_.for_each_pair(std::span<const Vec2>(points_), [&](int i, int j, const Vec2& x_ij, double r2) {
-    if (j < inf) {
+    if (j < n_fluid) {
       // fluid-fluid: A.10, A.11, A.15
       if (r2 >= support2 || r2 <= 0.0) return;
       const auto ui = static_cast<std::size_t>(i);
@@ -482,7 +482,7 @@ void BasicCell<Policies>::compute_rates() {
       fluid_.density_rate[uj] += m_i * vg;
       return;
     }
-    if (i < inf) {
+    if (i < n_fluid) {
       // fluid i with wall (j < nf + nw) or virtual particle: A.5/A.6, A.19, A.20
       double f = fluid_wall.factor(r2);
       if constexpr (Attraction::enabled) f += attraction.factor(r2);
@@ -490,20 +490,20 @@ void BasicCell<Policies>::compute_rates() {
       const Vec2 force = f * x_ij;  // on fluid i
       const auto ui = static_cast<std::size_t>(i);
       fluid_.acceleration[ui] += force / fluid_.mass[ui];
-      if (j < inf + inw) {
-        fx[static_cast<std::size_t>(j - inf)] -= force;
+      if (j < n_fluid + n_wall) {
+        fx[static_cast<std::size_t>(j - n_fluid)] -= force;
       } else {
-        const auto k = static_cast<std::size_t>(j - inf - inw);
+        const auto k = static_cast<std::size_t>(j - n_fluid - n_wall);
         fx[k] -= 0.5 * force;
         fx[(k + 1) % nw] -= 0.5 * force;
       }
       return;
     }
     // both wall or virtual: only non-bonded wall-wall repulsion
-    if (j >= inf + inw) return;
-    const int a = i - inf, b = j - inf;
+    if (j >= n_fluid + n_wall) return;
+    const int a = i - n_fluid, b = j - n_fluid;
     const int gap = b - a;  // b > a
-    if (gap <= 1 || gap >= inw - 1) return;  // bonded neighbours (including the closing bond)
+    if (gap <= 1 || gap >= n_wall - 1) return;  // bonded neighbours (including the closing bond)
     const double f = wall_wall.factor(r2);
     if (f == 0.0) return;
     fx[static_cast<std::size_t>(a)] += f * x_ij;
@@ -551,7 +551,7 @@ void BasicCell<Policies>::compute_rates() {
     double dm = 0.0;
     if constexpr (Transfer::enabled) {
       const double p_i = params_.osmosis_per_particle ? fluid_.pressure[i] : driving_pressure;
-      dm = transfer.mass_rate(surface, fluid_.density[i], p_i, state_.osmotic_potential, inf);
+      dm = transfer.mass_rate(surface, fluid_.density[i], p_i, state_.osmotic_potential, n_fluid);
       fluid_.mass_rate[i] = dm;
     }
     fluid_.density_rate[i] =

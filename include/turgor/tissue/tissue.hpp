@@ -148,7 +148,7 @@ class BasicTissue {
       m_min = std::min(m_min, c.wall().mass);
     }
     if (pectin_stiffness_ > 0.0)
-      t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + wall_stiffness_max())));
+      t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + reference_wall_stiffness())));
     if (contact_strength_ > 0.0) {
       const double min_scale = *std::min_element(scale_.begin(), scale_.end());
       const LennardJonesRepulsion lj(contact_strength_, tissue_.pectin_thickness * min_scale);
@@ -229,7 +229,7 @@ class BasicTissue {
     for (int n : layout_.neighbours[id]) out.push_back(static_cast<std::size_t>(n));
     return out;
   }
-  [[nodiscard]] double wall_stiffness_max() const noexcept {
+  [[nodiscard]] double reference_wall_stiffness() const noexcept {
     return cells_.front().numerics().wall_stiffness;
   }
 
