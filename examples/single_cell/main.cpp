@@ -110,6 +110,7 @@ struct Options {
   double area_tolerance = turgor::RelaxationSettings{}.area_drift_tolerance;
   double ke_tolerance = turgor::RelaxationSettings{}.kinetic_energy_tolerance;
   double wall_inertia_scale = 1.0;
+  std::optional<double> contraction_ratio;  // a/b of A.8; the apple preset's when not given
 };
 
 /// Draws DIR/single_cell.png with scripts/plot_single_cell.py when Debian's Python and
@@ -132,6 +133,7 @@ int run(const Method& method, const Options& opt, const std::filesystem::path& o
   using clock = std::chrono::steady_clock;
   turgor::CellParameters params = turgor::materials::apple(wall_particles);
   params.wall_inertia_scale = opt.wall_inertia_scale;
+  if (opt.contraction_ratio) params.contraction_ratio = *opt.contraction_ratio;
   turgor::Cell cell(params);
   std::filesystem::create_directories(out);
   std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n",
@@ -240,6 +242,9 @@ int main(int argc, char** argv) {
                  "relaxation lever: multiply the wall mass (raises the wall's stable dt)")
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
+  app.add_option("--contraction-ratio", opt.contraction_ratio,
+                 "a/b of A.8 (calibration; default: the apple preset's 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
       ->capture_default_str();

@@ -67,6 +67,15 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   return p;
 }
 
+/// Pectin layer of a cell of fresh diameter d0 [m]: thickness proportional to the cell size
+/// (PAPER §2.6) from apple's 2 um, stiffness 0.1 k_w (see apple_material).
+[[nodiscard]] inline TissueParameters proportional_pectin(double d0) {
+  TissueParameters t;
+  t.pectin_thickness = 2.0e-6 * d0 / apple_fresh_diameter;
+  t.pectin_stiffness_ratio = 0.1;
+  return t;
+}
+
 /// T0 [m] from the Laplace relation for a wall of shear modulus g [Pa].
 [[nodiscard]] inline double laplace_thickness(double turgor, double d0, double g) {
   const NeoHookeanWall unit(1.0, 1.0, 1.0);
@@ -81,14 +90,12 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
 
 /// Apple (Gala): see materials/apple.hpp for every cell value.
 [[nodiscard]] inline Material apple_material(int wall_particles = 96) {
-  Material m{"apple", apple(wall_particles), {}, 5.25};
+  Material m{"apple", apple(wall_particles), detail::proportional_pectin(apple_fresh_diameter), 5.25};
   // X0 = 5.25 kg/kg (84 % w.b., extension-sheet value, parameters.md §7: RANGE/INFERRED).
   // Pectin: g = 2 um CHOSEN (real middle lamella 0.1-1 um, parameters.md §2.1; thicker so the
   // contact closes the gaps of a 96-particle wall), "proportional to the cell size" (PAPER
   // §2.6) for the other materials; k_pectin = 0.1 k_w CHOSEN inside the 0.01-1 k_w range
   // (parameters.md §3.3): soft next to the wall, stiff enough to keep the cells in contact.
-  m.tissue.pectin_thickness = 2.0e-6;
-  m.tissue.pectin_stiffness_ratio = 0.1;
   return m;
 }
 
@@ -103,9 +110,7 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 200e-6, pt = 200e3, t0 = 1.0e-6;
   Material m{"potato",
              detail::sized_cell(wall_particles, d0, pt, detail::laplace_modulus(pt, d0, t0), t0, 0.25),
-             {}, 3.76};  // X0 = 3.76 (79 % w.b., parameters.md §7)
-  m.tissue.pectin_thickness = 2.0e-6 * d0 / apple_fresh_diameter;  // proportional to size (PAPER)
-  m.tissue.pectin_stiffness_ratio = 0.1;
+             detail::proportional_pectin(d0), 3.76};  // X0 = 3.76 (79 % w.b., parameters.md §7)
   return m;
 }
 
@@ -120,9 +125,7 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 80e-6, pt = 500e3, g = 100e6 / 3.0;
   Material m{"carrot",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.7),
-             {}, 6.69};  // X0 = 6.69 (87 % w.b., parameters.md §7; slices 8.52 FOUND)
-  m.tissue.pectin_thickness = 2.0e-6 * d0 / apple_fresh_diameter;
-  m.tissue.pectin_stiffness_ratio = 0.1;
+             detail::proportional_pectin(d0), 6.69};  // X0 = 6.69 (87 % w.b., parameters.md §7; slices 8.52 FOUND)
   return m;
 }
 
@@ -139,9 +142,7 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 160e-6, pt = 80e3, g = 100e6 / 3.0;
   Material m{"grape",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.6),
-             {}, 4.26};  // X0 = 4.26 (81 % w.b., parameters.md §7)
-  m.tissue.pectin_thickness = 2.0e-6 * d0 / apple_fresh_diameter;
-  m.tissue.pectin_stiffness_ratio = 0.1;
+             detail::proportional_pectin(d0), 4.26};  // X0 = 4.26 (81 % w.b., parameters.md §7)
   return m;
 }
 
