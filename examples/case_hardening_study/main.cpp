@@ -284,6 +284,7 @@ int run(const Options& opt, const Method& method) {
         write_snapshot(t, xs, opt.out / "snapshots" / (stem + "_" + tag(x) + ".vtp"), xyz, x);
         series.emplace_back(x, stem + "_" + tag(x) + ".vtp");
         write_study(rows, opt.out / "study.csv");  // finished states are kept as they come
+        write_summary(rows, opt.out / "summary.csv");
       }
       turgor::io::write_pvd(opt.out / "snapshots" / (stem + ".pvd"), series);
       turgor::io::write_atomically(opt.out / "snapshots" / (stem + ".xyz"),
