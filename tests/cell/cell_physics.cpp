@@ -3,6 +3,8 @@
 // integrator's observed order on the real system.
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -39,8 +41,8 @@ TEST_CASE("relaxed fresh cell: Young-Laplace, turgor = |Pi|, density, containmen
   const turgor::Cell& c = fresh_cell();
   const double lr = laplace_ratio(c);
   MESSAGE("Young-Laplace ratio (mean wall tension / P R Z) = " << lr);
-  CHECK(lr == doctest::Approx(1.0).epsilon(0.03));
-  CHECK(c.mean_pressure() == doctest::Approx(-c.parameters().osmotic_potential).epsilon(0.02));
+  CHECK(lr == turgor::test::approx(1.0).epsilon(0.03));
+  CHECK(c.mean_pressure() == turgor::test::approx(-c.parameters().osmotic_potential).epsilon(0.02));
   CHECK(c.density_error() < 0.01);
   CHECK(c.escaped_fluid_count() == 0);
   // the hexagon was sized so the relaxed apple cell has the measured Feret diameter
@@ -60,7 +62,7 @@ TEST_CASE("fresh cell matches the analytic round-cell radius (Neo-Hookean wall, 
   MESSAGE("fresh area: simulated " << c.shape().area * 1e12 << " um^2, analytic " << a * 1e12);
   // the fluid's pressure boundary sits a fraction of dx inside the wall (see the Laplace
   // ratio), so the simulated cell is slightly smaller than the analytic one (0.5 % measured).
-  CHECK(c.shape().area == doctest::Approx(a).epsilon(0.01));
+  CHECK(c.shape().area == turgor::test::approx(a).epsilon(0.01));
 }
 
 TEST_CASE("osmotic dried states follow the analytic round-cell balance within 0.01 in A/A0") {
@@ -83,8 +85,8 @@ TEST_CASE("osmotic dried states follow the analytic round-cell balance within 0.
     const double ratio_analytic = turgor::regular_polygon_area(p.wall_particles, r) / a0_analytic;
     MESSAGE("X/X0 = " << x << ": A/A0 simulated " << ratio << ", analytic " << ratio_analytic
                       << " (" << rep.steps << " steps, height " << c.height() * 1e6 << " um)");
-    CHECK(ratio == doctest::Approx(ratio_analytic).epsilon(0.01 / ratio_analytic));
+    CHECK(ratio == turgor::test::approx(ratio_analytic).epsilon(0.01 / ratio_analytic));
     CHECK(c.shape().solidity > 0.999);  // round and taut: no wrinkles in this reading
-    CHECK(c.mean_pressure() == doctest::Approx(p.turgor * x).epsilon(0.02));
+    CHECK(c.mean_pressure() == turgor::test::approx(p.turgor * x).epsilon(0.02));
   }
 }

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 #include "turgor/cell/cell.hpp"
@@ -14,11 +16,11 @@ static_assert(!turgor::DryingMethod<NotAMethod>);
 
 TEST_CASE("fluid mass rules: plain X/X0 and solute-aware (X/X0 X0 + 1)/(X0 + 1)") {
   const turgor::FluidMassRule plain{};
-  CHECK(plain.ratio(0.3) == doctest::Approx(0.3));
+  CHECK(plain.ratio(0.3) == turgor::test::approx(0.3));
   const turgor::FluidMassRule solute{turgor::FluidMassRule::Kind::solute_aware, 5.7};
-  CHECK(solute.ratio(0.3) == doctest::Approx((0.3 * 5.7 + 1.0) / 6.7));
-  CHECK(solute.ratio(0.3) == doctest::Approx(0.40).epsilon(0.02));  // DESIGN.md §5.1
-  CHECK(solute.ratio(1.0) == doctest::Approx(1.0));
+  CHECK(solute.ratio(0.3) == turgor::test::approx((0.3 * 5.7 + 1.0) / 6.7));
+  CHECK(solute.ratio(0.3) == turgor::test::approx(0.40).epsilon(0.02));  // DESIGN.md §5.1
+  CHECK(solute.ratio(1.0) == turgor::test::approx(1.0));
   CHECK_THROWS_AS((void)plain.ratio(0.0), turgor::ParameterError);
   CHECK_THROWS_AS((void)plain.ratio(1.2), turgor::ParameterError);
 }
@@ -26,20 +28,20 @@ TEST_CASE("fluid mass rules: plain X/X0 and solute-aware (X/X0 X0 + 1)/(X0 + 1)"
 TEST_CASE("osmotic and fixed-mass readings impose what they say") {
   const turgor::OsmoticDrying osmotic{};
   const auto d = osmotic.dried_state(0.6, 2e5, 4e-6, 1.0, 2.0);
-  CHECK(d.state.turgor == doctest::Approx(1.2e5));
-  CHECK(d.state.osmotic_potential == doctest::Approx(-1.2e5));
+  CHECK(d.state.turgor == turgor::test::approx(1.2e5));
+  CHECK(d.state.osmotic_potential == turgor::test::approx(-1.2e5));
   CHECK(d.state.permeability == 4e-6);
   CHECK_FALSE(d.fluid_mass_ratio.has_value());  // starts from the previous equilibrium
   turgor::OsmoticDrying from_moisture{};
   from_moisture.start_from_moisture_mass = true;
-  CHECK(*from_moisture.dried_state(0.6, 2e5, 4e-6, 1, 2).fluid_mass_ratio == doctest::Approx(0.6));
+  CHECK(*from_moisture.dried_state(0.6, 2e5, 4e-6, 1, 2).fluid_mass_ratio == turgor::test::approx(0.6));
   const turgor::OsmoticDrying squared{2.0, {}};
-  CHECK(squared.dried_state(0.5, 2e5, 4e-6, 1, 2).state.turgor == doctest::Approx(5e4));
+  CHECK(squared.dried_state(0.5, 2e5, 4e-6, 1, 2).state.turgor == turgor::test::approx(5e4));
   const auto f = turgor::FixedMassDrying{}.dried_state(0.3, 2e5, 4e-6, 1.0, 2.0);
   CHECK(f.state.turgor == 0.0);
   CHECK(f.state.permeability == 0.0);
   CHECK(f.state.attraction_strength_ratio == 10.0);
-  CHECK(*f.fluid_mass_ratio == doctest::Approx(0.3));
+  CHECK(*f.fluid_mass_ratio == turgor::test::approx(0.3));
 }
 
 TEST_CASE("prepare_dried_state sets fluid and wall mass, keeps density, needs the fresh state") {
@@ -50,11 +52,11 @@ TEST_CASE("prepare_dried_state sets fluid and wall mass, keeps density, needs th
   const double mw0 = cell.wall().mass;
   const double a0 = cell.polygon_area();
   turgor::prepare_dried_state(cell, 0.6, turgor::FixedMassDrying{});
-  CHECK(cell.total_fluid_mass() == doctest::Approx(0.6 * m0));
-  CHECK(cell.wall().mass == doctest::Approx(0.6 * mw0));
-  CHECK(cell.polygon_area() == doctest::Approx(0.6 * a0));  // affine rescale by sqrt(0.6)
+  CHECK(cell.total_fluid_mass() == turgor::test::approx(0.6 * m0));
+  CHECK(cell.wall().mass == turgor::test::approx(0.6 * mw0));
+  CHECK(cell.polygon_area() == turgor::test::approx(0.6 * a0));  // affine rescale by sqrt(0.6)
   CHECK(cell.density_error() < 1e-12);
-  CHECK(cell.damping() == doctest::Approx(std::sqrt(0.6) * cell.numerics().damping));
+  CHECK(cell.damping() == turgor::test::approx(std::sqrt(0.6) * cell.numerics().damping));
   CHECK(cell.state().x_over_x0 == 0.6);
   CHECK_THROWS_AS(turgor::prepare_dried_state(cell, 0.0, turgor::OsmoticDrying{}), turgor::ParameterError);
   CHECK_THROWS_AS(turgor::prepare_dried_state(cell, 1.5, turgor::OsmoticDrying{}), turgor::ParameterError);
@@ -62,11 +64,11 @@ TEST_CASE("prepare_dried_state sets fluid and wall mass, keeps density, needs th
 
 TEST_CASE("A.12 and DESIGN §5.6/5.8: h and the LJ lengths follow the cell's own D over the hexagon's D0") {
   turgor::Cell cell(turgor::materials::apple(48));
-  CHECK(cell.length_scale() == doctest::Approx(1.0));
-  CHECK(cell.smoothing_length() == doctest::Approx(cell.numerics().smoothing_length));
+  CHECK(cell.length_scale() == turgor::test::approx(1.0));
+  CHECK(cell.smoothing_length() == turgor::test::approx(cell.numerics().smoothing_length));
   cell.set_fresh_reference();
   turgor::prepare_dried_state(cell, 0.5, turgor::FixedMassDrying{});
   // fluid mass halved, all positions scaled by sqrt(0.5) about the centroid: D/D0 = sqrt(0.5)
-  CHECK(cell.length_scale() == doctest::Approx(std::sqrt(0.5)).epsilon(1e-9));
-  CHECK(cell.smoothing_length() == doctest::Approx(std::sqrt(0.5) * cell.numerics().smoothing_length).epsilon(1e-9));
+  CHECK(cell.length_scale() == turgor::test::approx(std::sqrt(0.5)).epsilon(1e-9));
+  CHECK(cell.smoothing_length() == turgor::test::approx(std::sqrt(0.5) * cell.numerics().smoothing_length).epsilon(1e-9));
 }

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 TEST_CASE("the lattice rule gives the paper's 656 fluid particles for 96 wall particles") {
@@ -26,13 +28,19 @@ TEST_CASE("wall particles are equally spaced on a closed counter-clockwise hexag
     }
     CHECK(area2 > 0.0);  // counter-clockwise
     const double side = perimeter / 6.0;
-    CHECK(0.5 * area2 == doctest::Approx(1.5 * std::sqrt(3.0) * side * side).epsilon(1e-9));
-    if (n % 6 == 0) CHECK(length == doctest::Approx(perimeter).epsilon(1e-12));
+    const double hexagon_area = 1.5 * std::sqrt(3.0) * side * side;
+    if (n % 6 == 0) {  // a particle on every corner: the polygon is the hexagon
+      CHECK(0.5 * area2 == turgor::test::approx(hexagon_area).epsilon(1e-9));
+      CHECK(length == turgor::test::approx(perimeter).epsilon(1e-12));
+    } else {  // corners cut: slightly inside the hexagon
+      CHECK(0.5 * area2 < hexagon_area);
+      CHECK(0.5 * area2 > 0.99 * hexagon_area);
+    }
   }
   // pointy-top: the first particle is the top vertex
   const auto wall = turgor::hexagon_wall(turgor::Vec2::Zero(), 6.0, 96);
-  CHECK(wall[0].x() == doctest::Approx(0.0).scale(1.0));
-  CHECK(wall[0].y() == doctest::Approx(1.0));
+  CHECK(wall[0].x() == turgor::test::approx(0.0).scale(1.0));
+  CHECK(wall[0].y() == turgor::test::approx(1.0));
 }
 
 TEST_CASE("every lattice point is inside the hexagon with the stated clearance") {

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -67,15 +69,15 @@ double axis_angle_difference(double a, double b) {
 }
 
 void check_same_metrics(const g::ShapeMetrics& m, const g::ShapeMetrics& r, double tol) {
-  CHECK(r.area == doctest::Approx(m.area).epsilon(tol));
-  CHECK(r.perimeter == doctest::Approx(m.perimeter).epsilon(tol));
-  CHECK(r.feret_diameter == doctest::Approx(m.feret_diameter).epsilon(tol));
-  CHECK(r.roundness == doctest::Approx(m.roundness).epsilon(tol));
-  CHECK(r.major_axis == doctest::Approx(m.major_axis).epsilon(tol));
-  CHECK(r.minor_axis == doctest::Approx(m.minor_axis).epsilon(tol));
-  CHECK(r.elongation == doctest::Approx(m.elongation).epsilon(tol));
-  CHECK(r.compactness == doctest::Approx(m.compactness).epsilon(tol));
-  CHECK(r.solidity == doctest::Approx(m.solidity).epsilon(tol));
+  CHECK(r.area == turgor::test::approx(m.area).epsilon(tol));
+  CHECK(r.perimeter == turgor::test::approx(m.perimeter).epsilon(tol));
+  CHECK(r.feret_diameter == turgor::test::approx(m.feret_diameter).epsilon(tol));
+  CHECK(r.roundness == turgor::test::approx(m.roundness).epsilon(tol));
+  CHECK(r.major_axis == turgor::test::approx(m.major_axis).epsilon(tol));
+  CHECK(r.minor_axis == turgor::test::approx(m.minor_axis).epsilon(tol));
+  CHECK(r.elongation == turgor::test::approx(m.elongation).epsilon(tol));
+  CHECK(r.compactness == turgor::test::approx(m.compactness).epsilon(tol));
+  CHECK(r.solidity == turgor::test::approx(m.solidity).epsilon(tol));
   CHECK(r.concave_vertices == m.concave_vertices);
 }
 
@@ -89,31 +91,31 @@ TEST_CASE("sampled circle: exact polygon closed forms and circle limits") {
     const double nd = static_cast<double>(n);
     const double a_exact = 0.5 * nd * r * r * std::sin(2.0 * pi / nd);
     const double p_exact = 2.0 * nd * r * std::sin(pi / nd);
-    CHECK(g::signed_area(c) == doctest::Approx(a_exact).epsilon(1e-12));
-    CHECK(g::area(c) == doctest::Approx(a_exact).epsilon(1e-12));
-    CHECK(g::perimeter(c) == doctest::Approx(p_exact).epsilon(1e-12));
-    CHECK(g::equivalent_diameter(c) == doctest::Approx(std::sqrt(4.0 * a_exact / pi)).epsilon(1e-12));
+    CHECK(g::signed_area(c) == turgor::test::approx(a_exact).epsilon(1e-12));
+    CHECK(g::area(c) == turgor::test::approx(a_exact).epsilon(1e-12));
+    CHECK(g::perimeter(c) == turgor::test::approx(p_exact).epsilon(1e-12));
+    CHECK(g::equivalent_diameter(c) == turgor::test::approx(std::sqrt(4.0 * a_exact / pi)).epsilon(1e-12));
     CHECK(g::roundness(c) ==
-          doctest::Approx(4.0 * pi * a_exact / (p_exact * p_exact)).epsilon(1e-12));
+          turgor::test::approx(4.0 * pi * a_exact / (p_exact * p_exact)).epsilon(1e-12));
     const Vec2 cen = g::centroid(c);
     CHECK(std::abs(cen.x() - 1e-4) < 1e-12 * r);
     CHECK(std::abs(cen.y() + 2e-4) < 1e-12 * r);
 
     const g::EllipseFit e = g::fit_ellipse(c);
-    CHECK(e.major == doctest::Approx(e.minor).epsilon(1e-10));
-    CHECK(0.25 * pi * e.major * e.minor == doctest::Approx(a_exact).epsilon(1e-12));
-    CHECK(g::elongation(c) == doctest::Approx(1.0).epsilon(1e-10));
-    CHECK(g::compactness(c) == doctest::Approx(1.0).epsilon(1e-10));
-    CHECK(g::solidity(c) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(e.major == turgor::test::approx(e.minor).epsilon(1e-10));
+    CHECK(0.25 * pi * e.major * e.minor == turgor::test::approx(a_exact).epsilon(1e-12));
+    CHECK(g::elongation(c) == turgor::test::approx(1.0).epsilon(1e-10));
+    CHECK(g::compactness(c) == turgor::test::approx(1.0).epsilon(1e-10));
+    CHECK(g::solidity(c) == turgor::test::approx(1.0).epsilon(1e-12));
     CHECK(g::concave_vertex_count(c) == 0);
     CHECK(g::convex_hull(c).size() == n);
   }
   // The limits themselves.
   const auto c = ellipse(8192, r, r);
-  CHECK(g::area(c) == doctest::Approx(pi * r * r).epsilon(1e-6));
-  CHECK(g::perimeter(c) == doctest::Approx(2.0 * pi * r).epsilon(1e-6));
-  CHECK(g::roundness(c) == doctest::Approx(1.0).epsilon(1e-6));
-  CHECK(g::fit_ellipse(c).major == doctest::Approx(2.0 * r).epsilon(1e-6));
+  CHECK(g::area(c) == turgor::test::approx(pi * r * r).epsilon(1e-6));
+  CHECK(g::perimeter(c) == turgor::test::approx(2.0 * pi * r).epsilon(1e-6));
+  CHECK(g::roundness(c) == turgor::test::approx(1.0).epsilon(1e-6));
+  CHECK(g::fit_ellipse(c).major == turgor::test::approx(2.0 * r).epsilon(1e-6));
 }
 
 TEST_CASE("rotated ellipse: fit recovers axes and angle") {
@@ -129,43 +131,43 @@ TEST_CASE("rotated ellipse: fit recovers axes and angle") {
     const double area_exact = 0.5 * nd * a * b * std::sin(2.0 * pi / nd);
     const double major_exact = std::sqrt(4.0 * area_exact / pi * a / b);
     const g::EllipseFit e = g::fit_ellipse(p);
-    CHECK(e.major == doctest::Approx(major_exact).epsilon(1e-10));
-    CHECK(e.minor == doctest::Approx(major_exact * b / a).epsilon(1e-10));
-    CHECK(e.major == doctest::Approx(2.0 * a).epsilon(1e-5));
-    CHECK(e.minor == doctest::Approx(2.0 * b).epsilon(1e-5));
+    CHECK(e.major == turgor::test::approx(major_exact).epsilon(1e-10));
+    CHECK(e.minor == turgor::test::approx(major_exact * b / a).epsilon(1e-10));
+    CHECK(e.major == turgor::test::approx(2.0 * a).epsilon(1e-5));
+    CHECK(e.minor == turgor::test::approx(2.0 * b).epsilon(1e-5));
     CHECK(e.angle > -0.5 * pi);
     CHECK(e.angle <= 0.5 * pi);
     CHECK(axis_angle_difference(e.angle, theta) < 1e-10);
-    CHECK(g::elongation(p) == doctest::Approx(a / b).epsilon(1e-10));
-    CHECK(g::compactness(p) == doctest::Approx(std::sqrt(b / a)).epsilon(1e-10));
+    CHECK(g::elongation(p) == turgor::test::approx(a / b).epsilon(1e-10));
+    CHECK(g::compactness(p) == turgor::test::approx(std::sqrt(b / a)).epsilon(1e-10));
 
     // Ramanujan's second approximation of the ellipse perimeter (error ~1e-12 here).
     const double h = (a - b) * (a - b) / ((a + b) * (a + b));
     const double perim = pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
-    CHECK(g::perimeter(p) == doctest::Approx(perim).epsilon(1e-6));
-    CHECK(g::roundness(p) == doctest::Approx(4.0 * pi * pi * a * b / (perim * perim)).epsilon(1e-6));
-    CHECK(g::solidity(p) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(g::perimeter(p) == turgor::test::approx(perim).epsilon(1e-6));
+    CHECK(g::roundness(p) == turgor::test::approx(4.0 * pi * pi * a * b / (perim * perim)).epsilon(1e-6));
+    CHECK(g::solidity(p) == turgor::test::approx(1.0).epsilon(1e-12));
     CHECK(g::concave_vertex_count(p) == 0);
   }
   // Angles reported in (-pi/2, pi/2].
-  CHECK(g::fit_ellipse(ellipse(n, a, b, 2.0)).angle == doctest::Approx(2.0 - pi).epsilon(1e-10));
+  CHECK(g::fit_ellipse(ellipse(n, a, b, 2.0)).angle == turgor::test::approx(2.0 - pi).epsilon(1e-10));
   CHECK(g::fit_ellipse(ellipse(n, a, b, pi / 2.0)).angle ==
-        doctest::Approx(pi / 2.0).epsilon(1e-10));
+        turgor::test::approx(pi / 2.0).epsilon(1e-10));
 }
 
 TEST_CASE("square and rectangle: exact moments") {
   const double s = 2.5;
   const auto sq = rectangle(s, s);
-  CHECK(g::area(sq) == doctest::Approx(s * s).epsilon(1e-15));
-  CHECK(g::perimeter(sq) == doctest::Approx(4.0 * s).epsilon(1e-15));
-  CHECK(g::roundness(sq) == doctest::Approx(pi / 4.0).epsilon(1e-15));
+  CHECK(g::area(sq) == turgor::test::approx(s * s).epsilon(1e-15));
+  CHECK(g::perimeter(sq) == turgor::test::approx(4.0 * s).epsilon(1e-15));
+  CHECK(g::roundness(sq) == turgor::test::approx(pi / 4.0).epsilon(1e-15));
   const Vec2 c = g::centroid(sq);
-  CHECK(c.x() == doctest::Approx(0.5 * s).epsilon(1e-15));
-  CHECK(c.y() == doctest::Approx(0.5 * s).epsilon(1e-15));
+  CHECK(c.x() == turgor::test::approx(0.5 * s).epsilon(1e-15));
+  CHECK(c.y() == turgor::test::approx(0.5 * s).epsilon(1e-15));
   const g::EllipseFit es = g::fit_ellipse(sq);
-  CHECK(es.major == doctest::Approx(2.0 * s / std::sqrt(pi)).epsilon(1e-14));
-  CHECK(es.minor == doctest::Approx(2.0 * s / std::sqrt(pi)).epsilon(1e-14));
-  CHECK(g::compactness(sq) == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(es.major == turgor::test::approx(2.0 * s / std::sqrt(pi)).epsilon(1e-14));
+  CHECK(es.minor == turgor::test::approx(2.0 * s / std::sqrt(pi)).epsilon(1e-14));
+  CHECK(g::compactness(sq) == turgor::test::approx(1.0).epsilon(1e-14));
   CHECK(g::solidity(sq) == 1.0);
   CHECK(g::concave_vertex_count(sq) == 0);
 
@@ -176,27 +178,27 @@ TEST_CASE("square and rectangle: exact moments") {
     const auto r = transformed(rectangle(w, h), theta, Vec2(-1.0, 4.0));
     const g::EllipseFit e = g::fit_ellipse(r);
     // Area-normalised moments w^2/12 and h^2/12: ratio w/h, product 4 w h / pi.
-    CHECK(e.major / e.minor == doctest::Approx(w / h).epsilon(1e-13));
-    CHECK(e.major == doctest::Approx(2.0 * w / std::sqrt(pi)).epsilon(1e-13));
-    CHECK(e.minor == doctest::Approx(2.0 * h / std::sqrt(pi)).epsilon(1e-13));
+    CHECK(e.major / e.minor == turgor::test::approx(w / h).epsilon(1e-13));
+    CHECK(e.major == turgor::test::approx(2.0 * w / std::sqrt(pi)).epsilon(1e-13));
+    CHECK(e.minor == turgor::test::approx(2.0 * h / std::sqrt(pi)).epsilon(1e-13));
     CHECK(axis_angle_difference(e.angle, theta) < 1e-13);
-    CHECK(g::elongation(r) == doctest::Approx(w / h).epsilon(1e-13));
-    CHECK(g::compactness(r) == doctest::Approx(std::sqrt(h / w)).epsilon(1e-13));
-    CHECK(g::roundness(r) == doctest::Approx(4.0 * pi * w * h / (4.0 * (w + h) * (w + h))));
+    CHECK(g::elongation(r) == turgor::test::approx(w / h).epsilon(1e-13));
+    CHECK(g::compactness(r) == turgor::test::approx(std::sqrt(h / w)).epsilon(1e-13));
+    CHECK(g::roundness(r) == turgor::test::approx(4.0 * pi * w * h / (4.0 * (w + h) * (w + h))));
   }
 }
 
 TEST_CASE("regular hexagon") {
   const double s = 1.7;
   const auto hex = ellipse(6, s, s, 0.1);  // circumradius equals the side
-  CHECK(g::area(hex) == doctest::Approx(1.5 * std::sqrt(3.0) * s * s).epsilon(1e-14));
-  CHECK(g::perimeter(hex) == doctest::Approx(6.0 * s).epsilon(1e-14));
-  CHECK(g::roundness(hex) == doctest::Approx(pi / (2.0 * std::sqrt(3.0))).epsilon(1e-14));
+  CHECK(g::area(hex) == turgor::test::approx(1.5 * std::sqrt(3.0) * s * s).epsilon(1e-14));
+  CHECK(g::perimeter(hex) == turgor::test::approx(6.0 * s).epsilon(1e-14));
+  CHECK(g::roundness(hex) == turgor::test::approx(pi / (2.0 * std::sqrt(3.0))).epsilon(1e-14));
   CHECK(g::equivalent_diameter(hex) ==
-        doctest::Approx(std::sqrt(6.0 * std::sqrt(3.0) / pi) * s).epsilon(1e-14));
-  CHECK(g::elongation(hex) == doctest::Approx(1.0).epsilon(1e-12));
+        turgor::test::approx(std::sqrt(6.0 * std::sqrt(3.0) / pi) * s).epsilon(1e-14));
+  CHECK(g::elongation(hex) == turgor::test::approx(1.0).epsilon(1e-12));
   CHECK(g::fit_ellipse(hex).angle == 0.0);  // isotropic: direction undefined, reported as 0
-  CHECK(g::solidity(hex) == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(g::solidity(hex) == turgor::test::approx(1.0).epsilon(1e-14));
   CHECK(g::concave_vertex_count(hex) == 0);
 }
 
@@ -209,14 +211,14 @@ TEST_CASE("star polygon: area, hull, solidity, reflex vertices") {
     const auto st = star(n, r1, r2);
     const double a_exact = nd * r1 * r2 * std::sin(pi / nd);
     const double hull_area = 0.5 * nd * r1 * r1 * std::sin(2.0 * pi / nd);
-    CHECK(g::area(st) == doctest::Approx(a_exact).epsilon(1e-14));
+    CHECK(g::area(st) == turgor::test::approx(a_exact).epsilon(1e-14));
     const auto hull = g::convex_hull(st);
     CHECK(hull.size() == n);
-    for (const Vec2& v : hull) CHECK(v.norm() == doctest::Approx(r1).epsilon(1e-14));
-    CHECK(g::signed_area(hull) == doctest::Approx(hull_area).epsilon(1e-14));  // counter-clockwise
-    CHECK(g::solidity(st) == doctest::Approx(r2 / (r1 * std::cos(pi / nd))).epsilon(1e-13));
+    for (const Vec2& v : hull) CHECK(v.norm() == turgor::test::approx(r1).epsilon(1e-14));
+    CHECK(g::signed_area(hull) == turgor::test::approx(hull_area).epsilon(1e-14));  // counter-clockwise
+    CHECK(g::solidity(st) == turgor::test::approx(r2 / (r1 * std::cos(pi / nd))).epsilon(1e-13));
     CHECK(g::concave_vertex_count(st) == static_cast<int>(n));
-    CHECK(g::elongation(st) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(g::elongation(st) == turgor::test::approx(1.0).epsilon(1e-12));
     const Vec2 c = g::centroid(st);
     CHECK(c.norm() < 1e-14);
   }
@@ -227,7 +229,7 @@ TEST_CASE("orientation independence") {
                                                  rectangle(1.0, 3.0), ellipse(6, 1.0, 1.0)};
   for (const auto& p : shapes) {
     std::vector<Vec2> rev(p.rbegin(), p.rend());
-    CHECK(g::signed_area(rev) == doctest::Approx(-g::signed_area(p)).epsilon(1e-13));
+    CHECK(g::signed_area(rev) == turgor::test::approx(-g::signed_area(p)).epsilon(1e-13));
     check_same_metrics(g::measure(p), g::measure(rev), 1e-12);
     CHECK(axis_angle_difference(g::fit_ellipse(p).angle, g::fit_ellipse(rev).angle) < 1e-10);
   }
@@ -260,12 +262,12 @@ TEST_CASE("measure agrees with the single-quantity functions") {
   const g::ShapeMetrics m = g::measure(p);
   CHECK(m.area == g::area(p));
   CHECK(m.perimeter == g::perimeter(p));
-  CHECK(m.feret_diameter == doctest::Approx(g::equivalent_diameter(p)));
-  CHECK(m.roundness == doctest::Approx(g::roundness(p)));
+  CHECK(m.feret_diameter == turgor::test::approx(g::equivalent_diameter(p)));
+  CHECK(m.roundness == turgor::test::approx(g::roundness(p)));
   CHECK(m.major_axis == g::fit_ellipse(p).major);
   CHECK(m.minor_axis == g::fit_ellipse(p).minor);
-  CHECK(m.elongation == doctest::Approx(g::elongation(p)));
-  CHECK(m.compactness == doctest::Approx(g::compactness(p)));
+  CHECK(m.elongation == turgor::test::approx(g::elongation(p)));
+  CHECK(m.compactness == turgor::test::approx(g::compactness(p)));
   CHECK(m.solidity == g::solidity(p));
   CHECK(m.concave_vertices == g::concave_vertex_count(p));
 }
@@ -279,24 +281,24 @@ TEST_CASE("repeated and collinear vertices") {
   CHECK(g::concave_vertex_count(sq) == 0);
   CHECK(g::solidity(sq) == 1.0);
   CHECK(g::convex_hull(sq).size() == 4);
-  CHECK(g::fit_ellipse(sq).major == doctest::Approx(2.0 / std::sqrt(pi)));
+  CHECK(g::fit_ellipse(sq).major == turgor::test::approx(2.0 / std::sqrt(pi)));
 
   // An L shape with one reflex corner, the reflex corner duplicated.
   const std::vector<Vec2> ell = {Vec2(0, 0), Vec2(2, 0), Vec2(2, 1), Vec2(1, 1),
                                  Vec2(1, 1), Vec2(1, 2), Vec2(0, 2)};
   CHECK(g::area(ell) == 3.0);
   CHECK(g::concave_vertex_count(ell) == 1);
-  CHECK(g::solidity(ell) == doctest::Approx(3.0 / 3.5));
+  CHECK(g::solidity(ell) == turgor::test::approx(3.0 / 3.5));
   // Centroid of the L: (1/3) * [(1, 0.5) * 2 + (0.5, 1.5) * 1].
   const Vec2 c = g::centroid(ell);
-  CHECK(c.x() == doctest::Approx(2.5 / 3.0));
-  CHECK(c.y() == doctest::Approx(2.5 / 3.0));
+  CHECK(c.x() == turgor::test::approx(2.5 / 3.0));
+  CHECK(c.y() == turgor::test::approx(2.5 / 3.0));
   // The L is symmetric about y = x, so its major axis is at -45 or +45 degrees: with
   // moments Mxx = Myy = 11/36 and Mxy = -1/9 (about the centroid), the major axis is at -pi/4.
   const g::EllipseFit e = g::fit_ellipse(ell);
-  CHECK(e.angle == doctest::Approx(-pi / 4.0));
+  CHECK(e.angle == turgor::test::approx(-pi / 4.0));
   CHECK(e.major / e.minor ==
-        doctest::Approx(std::sqrt((11.0 / 36.0 + 1.0 / 9.0) / (11.0 / 36.0 - 1.0 / 9.0))));
+        turgor::test::approx(std::sqrt((11.0 / 36.0 + 1.0 / 9.0) / (11.0 / 36.0 - 1.0 / 9.0))));
 
   // Convex hull of collinear / duplicate point sets.
   const std::vector<Vec2> line = {Vec2(0, 0), Vec2(1, 1), Vec2(2, 2), Vec2(1, 1)};

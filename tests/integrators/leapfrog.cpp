@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 #include "turgor/integrators/concepts.hpp"
@@ -57,8 +59,8 @@ TEST_CASE_TEMPLATE("both leapfrogs are second order on a harmonic oscillator", I
   const double e1 = error_at<I>(0.01, t), e2 = error_at<I>(0.005, t), e3 = error_at<I>(0.0025, t);
   const double order1 = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
   MESSAGE(I::name << ": observed orders " << order1 << ", " << order2);
-  CHECK(order1 == doctest::Approx(2.0).epsilon(0.05));
-  CHECK(order2 == doctest::Approx(2.0).epsilon(0.05));
+  CHECK(order1 == turgor::test::approx(2.0).epsilon(0.05));
+  CHECK(order2 == turgor::test::approx(2.0).epsilon(0.05));
 }
 
 TEST_CASE("with a velocity-dependent force the plain leapfrog drops to first order, the predictor keeps second") {
@@ -69,8 +71,8 @@ TEST_CASE("with a velocity-dependent force the plain leapfrog drops to first ord
   };
   const double plain = order(turgor::Leapfrog{}), predicted = order(turgor::PredictorLeapfrog{});
   MESSAGE("damped oscillator: leapfrog order " << plain << ", predictor leapfrog order " << predicted);
-  CHECK(plain == doctest::Approx(1.0).epsilon(0.1));
-  CHECK(predicted == doctest::Approx(2.0).epsilon(0.05));
+  CHECK(plain == turgor::test::approx(1.0).epsilon(0.1));
+  CHECK(predicted == turgor::test::approx(2.0).epsilon(0.05));
 }
 
 TEST_CASE("leapfrog keeps the oscillator energy bounded over many periods") {

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <string_view>
 
 #include "turgor/kernels/cubic_spline.hpp"
@@ -128,10 +130,10 @@ double peak_times_h2(const K& kernel, double h) {
 using kernel_concept_fixtures::peak_times_h2;
 
 TEST_CASE("SmoothingKernel: generic code runs on every kernel") {
-  CHECK(peak_times_h2(turgor::QuarticKernel{}, 0.1) == doctest::Approx(10.0 / (7.0 * turgor::pi)));
+  CHECK(peak_times_h2(turgor::QuarticKernel{}, 0.1) == turgor::test::approx(10.0 / (7.0 * turgor::pi)));
   CHECK(peak_times_h2(turgor::CubicSplineKernel{}, 0.1) ==
-        doctest::Approx(10.0 / (7.0 * turgor::pi)));
-  CHECK(peak_times_h2(turgor::WendlandC2Kernel{}, 0.1) == doctest::Approx(7.0 / (4.0 * turgor::pi)));
+        turgor::test::approx(10.0 / (7.0 * turgor::pi)));
+  CHECK(peak_times_h2(turgor::WendlandC2Kernel{}, 0.1) == turgor::test::approx(7.0 / (4.0 * turgor::pi)));
   CHECK(std::string_view(turgor::QuarticKernel::name) == "quartic");
   CHECK(std::string_view(turgor::CubicSplineKernel::name) == "cubic_spline");
   CHECK(std::string_view(turgor::WendlandC2Kernel::name) == "wendland_c2");

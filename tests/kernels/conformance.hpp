@@ -6,6 +6,8 @@
 // turgor::test::KernelConformanceTraits before the invocation.
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -75,7 +77,7 @@ TEST_CASE_TEMPLATE_DEFINE("smoothing kernel conformance", K, kernel_conformance)
       // Cross-check the derivative against the value: int_0^{2h} dW/dr dr = W(2h) - W(0).
       const double drop = turgor::test::gauss_legendre(
           [&](double r) { return kernel.derivative(r, h); }, 0.0, support * h, 64);
-      CHECK(drop == doctest::Approx(-kernel.value(0.0, h)).epsilon(1e-12));
+      CHECK(drop == turgor::test::approx(-kernel.value(0.0, h)).epsilon(1e-12));
     }
   }
 
@@ -167,10 +169,10 @@ TEST_CASE_TEMPLATE_DEFINE("smoothing kernel conformance", K, kernel_conformance)
         // Dimensional scaling: W(r, h) = W(r/h, 1) / h^2 and dW/dr(r, h) = dW/dr(r/h, 1) / h^3,
         // up to the rounding of q = r/h (relative 1e-10, or absolute 1e-12 of the kernel's scale
         // where W or dW/dr crosses zero).
-        CHECK(kernel.value(r, h) == doctest::Approx(kernel.value(q, 1.0) / (h * h))
+        CHECK(kernel.value(r, h) == turgor::test::approx(kernel.value(q, 1.0) / (h * h))
                                         .epsilon(1e-10)
                                         .scale(1e-2 * w0));
-        CHECK(kernel.derivative(r, h) == doctest::Approx(kernel.derivative(q, 1.0) / (h * h * h))
+        CHECK(kernel.derivative(r, h) == turgor::test::approx(kernel.derivative(q, 1.0) / (h * h * h))
                                              .epsilon(1e-10)
                                              .scale(1e-2 * w0 / h));
       }

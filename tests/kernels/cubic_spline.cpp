@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -28,11 +30,11 @@ TEST_CASE("cubic spline: values at the knots and the textbook form") {
   const double sigma = 10.0 / (7.0 * turgor::pi);
   for (const double h : {1.0e-3, 1.0, 3.0}) {
     const double s = sigma / (h * h);
-    CHECK(k.value(0.0, h) == doctest::Approx(s).epsilon(1e-15));
-    CHECK(k.value(h, h) == doctest::Approx(0.25 * s).epsilon(1e-15));
-    CHECK(k.derivative(h, h) == doctest::Approx(-0.75 * s / h).epsilon(1e-15));
+    CHECK(k.value(0.0, h) == turgor::test::approx(s).epsilon(1e-15));
+    CHECK(k.value(h, h) == turgor::test::approx(0.25 * s).epsilon(1e-15));
+    CHECK(k.derivative(h, h) == turgor::test::approx(-0.75 * s / h).epsilon(1e-15));
     // Steepest slope at q = 2/3, where dW/dr = -sigma / h^3.
-    CHECK(k.derivative(2.0 / 3.0 * h, h) == doctest::Approx(-s / h).epsilon(1e-14));
+    CHECK(k.derivative(2.0 / 3.0 * h, h) == turgor::test::approx(-s / h).epsilon(1e-14));
     for (int i = 0; i <= 2200; ++i) {
       const double q = i / 1000.0;
       INFO("q = " << q << ", h = " << h);
@@ -46,12 +48,12 @@ TEST_CASE("cubic spline: value, slope and curvature are continuous at q = 1") {
   const double h = 1.0;
   const double below = std::nextafter(1.0, 0.0);
   const double above = std::nextafter(1.0, 2.0);
-  CHECK(k.value(below, h) == doctest::Approx(k.value(above, h)).epsilon(1e-14));
-  CHECK(k.derivative(below, h) == doctest::Approx(k.derivative(above, h)).epsilon(1e-14));
+  CHECK(k.value(below, h) == turgor::test::approx(k.value(above, h)).epsilon(1e-14));
+  CHECK(k.derivative(below, h) == turgor::test::approx(k.derivative(above, h)).epsilon(1e-14));
   // Second derivative from one-sided differences of dW/dr on each side of the knot.
   const double d = 1e-6;
   const double curv_below = (k.derivative(1.0 - d, h) - k.derivative(1.0 - 2.0 * d, h)) / d;
   const double curv_above = (k.derivative(1.0 + 2.0 * d, h) - k.derivative(1.0 + d, h)) / d;
-  CHECK(curv_below == doctest::Approx(curv_above).epsilon(1e-4));
+  CHECK(curv_below == turgor::test::approx(curv_above).epsilon(1e-4));
   CHECK(k.value(1.0, h) > 0.0);
 }

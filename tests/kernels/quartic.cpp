@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 #include <iomanip>
 
@@ -55,7 +57,7 @@ double textbook_derivative(double q) {
 TEST_CASE("quartic: matches the expanded Liu & Liu polynomial") {
   const QuarticKernel k{};
   const double w0 = k.value(0.0, 1.0);
-  CHECK(w0 == doctest::Approx(10.0 / (7.0 * turgor::pi)).epsilon(1e-15));
+  CHECK(w0 == turgor::test::approx(10.0 / (7.0 * turgor::pi)).epsilon(1e-15));
   for (int i = 0; i <= 4000; ++i) {
     const double q = 2.2 * i / 4000.0;
     INFO("q = " << q);
@@ -76,8 +78,8 @@ TEST_CASE("quartic: negative tail between R0 = (8 + 4 sqrt 19)/15 and 2") {
 
   const double root = bisect(w, 1.6, 1.8);
   MESSAGE("quartic kernel: W changes sign at r/h = " << std::setprecision(17) << root);
-  CHECK(root == doctest::Approx((8.0 + 4.0 * std::sqrt(19.0)) / 15.0).epsilon(1e-13));
-  CHECK(root == doctest::Approx(QuarticKernel::negative_tail_start).epsilon(1e-13));
+  CHECK(root == turgor::test::approx((8.0 + 4.0 * std::sqrt(19.0)) / 15.0).epsilon(1e-13));
+  CHECK(root == turgor::test::approx(QuarticKernel::negative_tail_start).epsilon(1e-13));
   CHECK(root > 1.69);
   CHECK(root < 1.70);
 
@@ -109,9 +111,9 @@ TEST_CASE("quartic: negative tail between R0 = (8 + 4 sqrt 19)/15 and 2") {
   const double w_min = w(q_min);
   MESSAGE("quartic kernel: minimum W = " << w_min << " at r/h = " << q_min
                                          << ", |W_min|/W(0) = " << std::abs(w_min) / w0);
-  CHECK(q_min == doctest::Approx(1.8).epsilon(1e-6));
-  CHECK(w_min == doctest::Approx(-19.0 / 12000.0 * 15.0 / (7.0 * turgor::pi)).epsilon(1e-10));
-  CHECK(std::abs(w_min) / w0 == doctest::Approx(19.0 / 8000.0).epsilon(1e-10));
+  CHECK(q_min == turgor::test::approx(1.8).epsilon(1e-6));
+  CHECK(w_min == turgor::test::approx(-19.0 / 12000.0 * 15.0 / (7.0 * turgor::pi)).epsilon(1e-10));
+  CHECK(std::abs(w_min) / w0 == turgor::test::approx(19.0 / 8000.0).epsilon(1e-10));
   CHECK(std::abs(w_min) < 2.5e-3 * w0);
 }
 
@@ -122,8 +124,8 @@ TEST_CASE("quartic: dW/dr is positive between r/h = 1.8 and 2") {
     const double root = bisect(dw, 1.7, 1.95);
     MESSAGE("quartic kernel: dW/dr changes sign at r/h = " << std::setprecision(17) << root
                                                            << " (h = " << h << ")");
-    CHECK(root == doctest::Approx(1.8).epsilon(1e-13));
-    CHECK(root == doctest::Approx(QuarticKernel::rising_tail_start).epsilon(1e-13));
+    CHECK(root == turgor::test::approx(1.8).epsilon(1e-13));
+    CHECK(root == turgor::test::approx(QuarticKernel::rising_tail_start).epsilon(1e-13));
     for (int i = 1; i < 10000; ++i) {
       const double q_falling = (1.8 - 1e-6) * i / 10000.0;
       const double q_rising = 1.8 + 1e-6 + (0.2 - 2e-6) * i / 10000.0;

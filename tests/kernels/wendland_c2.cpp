@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 #include "conformance.hpp"
@@ -23,9 +25,9 @@ TEST_CASE("Wendland C2: closed form and special values") {
   const WendlandC2Kernel k{};
   for (const double h : {1.0e-3, 1.0, 2.0}) {
     const double s = 7.0 / (4.0 * turgor::pi * h * h);
-    CHECK(k.value(0.0, h) == doctest::Approx(s).epsilon(1e-15));
-    CHECK(k.value(h, h) == doctest::Approx(s * 3.0 / 16.0).epsilon(1e-15));
-    CHECK(k.derivative(h, h) == doctest::Approx(-5.0 * s / (8.0 * h)).epsilon(1e-15));
+    CHECK(k.value(0.0, h) == turgor::test::approx(s).epsilon(1e-15));
+    CHECK(k.value(h, h) == turgor::test::approx(s * 3.0 / 16.0).epsilon(1e-15));
+    CHECK(k.derivative(h, h) == turgor::test::approx(-5.0 * s / (8.0 * h)).epsilon(1e-15));
     for (int i = 0; i <= 2200; ++i) {
       const double q = i / 1000.0;
       INFO("q = " << q << ", h = " << h);
@@ -50,5 +52,5 @@ TEST_CASE("Wendland C2: strictly positive and strictly decreasing inside the sup
   // dW/dr / r is finite as r -> 0 (the gradient has no 1/r singularity): -5 sigma / h^4.
   const double r = 1e-9 * h;
   CHECK(k.derivative(r, h) / r ==
-        doctest::Approx(-5.0 * 7.0 / (4.0 * turgor::pi) / (h * h * h * h)).epsilon(1e-8));
+        turgor::test::approx(-5.0 * 7.0 / (4.0 * turgor::pi) / (h * h * h * h)).epsilon(1e-8));
 }

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 #include "turgor/wall/neo_hookean.hpp"
@@ -14,21 +16,21 @@ TEST_CASE("every material obeys the shared rules its provenance states") {
     const auto& p = m.cell;
     const double d0 = p.hexagon_perimeter * 1.10 / turgor::pi;  // hexagon sized for lambda0 = 1.10
     // Z0 = 4R/3 (paper §2.6) and |Pi| = P_T0
-    CHECK(p.height == doctest::Approx(2.0 * d0 / 3.0));
+    CHECK(p.height == turgor::test::approx(2.0 * d0 / 3.0));
     CHECK(p.osmotic_potential == -p.turgor);
     // Laplace relation G T0 f(1.10) = P_T0 R (parameters.md §3.4)
     const turgor::NeoHookeanWall w(p.shear_modulus, p.height, p.wall_thickness, p.beta);
-    CHECK(p.shear_modulus * p.wall_thickness * w.strain_function(1.10) == doctest::Approx(p.turgor * d0 / 2.0));
+    CHECK(p.shear_modulus * p.wall_thickness * w.strain_function(1.10) == turgor::test::approx(p.turgor * d0 / 2.0));
     // one k_wc for all materials (paper §8.1), at the paper's resolution
-    CHECK(turgor::derive_numerics(p).contraction_stiffness == doctest::Approx(k_wc_apple));
+    CHECK(turgor::derive_numerics(p).contraction_stiffness == turgor::test::approx(k_wc_apple));
     // pectin thickness proportional to the cell size (paper §2.6)
-    CHECK(m.tissue.pectin_thickness / d0 == doctest::Approx(2.0e-6 / 160e-6).epsilon(1e-3));
+    CHECK(m.tissue.pectin_thickness / d0 == turgor::test::approx(2.0e-6 / 160e-6).epsilon(1e-3));
     CHECK_NOTHROW(p.validate());
     CHECK_NOTHROW(m.tissue.validate());
   }
   // E = 100 MPa for grape and carrot (paper §2.6): G = E/3
-  CHECK(turgor::materials::material("grape").cell.shear_modulus == doctest::Approx(100e6 / 3.0));
-  CHECK(turgor::materials::material("carrot").cell.shear_modulus == doctest::Approx(100e6 / 3.0));
+  CHECK(turgor::materials::material("grape").cell.shear_modulus == turgor::test::approx(100e6 / 3.0));
+  CHECK(turgor::materials::material("carrot").cell.shear_modulus == turgor::test::approx(100e6 / 3.0));
   // the paper's size ordering: potato largest, carrot smallest
   CHECK(turgor::materials::material("potato").cell.hexagon_perimeter >
         turgor::materials::material("apple").cell.hexagon_perimeter);

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -57,7 +59,7 @@ TEST_CASE("BruteForceNeighbors: hand-checked configuration") {
 
   std::vector<int> found;
   search.for_each_neighbor(points, Vec2(0.9, 0.1), [&](int j, const Vec2& x_qj, double r2) {
-    CHECK(r2 == doctest::Approx((Vec2(0.9, 0.1) - points[j]).squaredNorm()));
+    CHECK(r2 == turgor::test::approx((Vec2(0.9, 0.1) - points[j]).squaredNorm()));
     CHECK(x_qj.x() == 0.9 - points[j].x());
     found.push_back(j);
   });

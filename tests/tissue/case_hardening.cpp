@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -14,16 +16,16 @@ TEST_CASE("the paper's profile on the 23-cell tissue at boundary X/X0 = 0.3") {
   const turgor::CaseHardeningProfile profile;  // {1.0, 0.875, 0.75}
   const auto x = turgor::cell_moistures(profile, t.layer, 0.3);
   REQUIRE(x.size() == 23);
-  CHECK(x[11] == doctest::Approx(0.475));  // the centre: 1 - 0.75 * 0.7
+  CHECK(x[11] == turgor::test::approx(0.475));  // the centre: 1 - 0.75 * 0.7
   for (std::size_t i = 0; i < 23; ++i) {
-    if (t.layer[i] == 0) CHECK(x[i] == doctest::Approx(0.3));
-    if (t.layer[i] == 1) CHECK(x[i] == doctest::Approx(0.3875));  // 1 - 0.875 * 0.7
+    if (t.layer[i] == 0) CHECK(x[i] == turgor::test::approx(0.3));
+    if (t.layer[i] == 1) CHECK(x[i] == turgor::test::approx(0.3875));  // 1 - 0.875 * 0.7
   }
   const double expected = (16 * 0.3 + 6 * 0.3875 + 0.475) / 23.0;
-  CHECK(turgor::tissue_average_moisture(profile, t.layer, 0.3) == doctest::Approx(expected).epsilon(1e-14));
-  CHECK(turgor::tissue_average_moisture(x) == doctest::Approx(expected).epsilon(1e-14));
-  CHECK(turgor::cell_moisture(profile, 2, 0.3) == doctest::Approx(0.475));
-  CHECK(turgor::cell_moisture(turgor::CaseHardeningProfile::paper(), 1, 0.3) == doctest::Approx(0.3875));
+  CHECK(turgor::tissue_average_moisture(profile, t.layer, 0.3) == turgor::test::approx(expected).epsilon(1e-14));
+  CHECK(turgor::tissue_average_moisture(x) == turgor::test::approx(expected).epsilon(1e-14));
+  CHECK(turgor::cell_moisture(profile, 2, 0.3) == turgor::test::approx(0.475));
+  CHECK(turgor::cell_moisture(turgor::CaseHardeningProfile::paper(), 1, 0.3) == turgor::test::approx(0.3875));
 }
 
 TEST_CASE("any profile, any tissue: 1 - f (1 - x), deeper layers take the last fraction") {
@@ -36,21 +38,21 @@ TEST_CASE("any profile, any tissue: 1 - f (1 - x), deeper layers take the last f
     for (std::size_t i = 0; i < x.size(); ++i) {
       const int l = b9.layer[i];
       const double f = l == 0 ? 0.9 : l == 1 ? 0.6 : 0.5;  // layers 2, 3, 4 take the last value
-      CHECK(x[i] == doctest::Approx(1.0 - f * (1.0 - bx)).epsilon(1e-14));
+      CHECK(x[i] == turgor::test::approx(1.0 - f * (1.0 - bx)).epsilon(1e-14));
       sum += 1.0 - f * (1.0 - bx);
     }
     CHECK(turgor::tissue_average_moisture(profile, b9.layer, bx) ==
-          doctest::Approx(sum / 81.0).epsilon(1e-14));
+          turgor::test::approx(sum / 81.0).epsilon(1e-14));
   }
-  CHECK(turgor::cell_moisture(profile, 3, 0.2) == doctest::Approx(1.0 - 0.5 * 0.8));
-  CHECK(turgor::cell_moisture(profile, 4, 0.2) == doctest::Approx(1.0 - 0.5 * 0.8));
+  CHECK(turgor::cell_moisture(profile, 3, 0.2) == turgor::test::approx(1.0 - 0.5 * 0.8));
+  CHECK(turgor::cell_moisture(profile, 4, 0.2) == turgor::test::approx(1.0 - 0.5 * 0.8));
   CHECK(turgor::layer_fraction(profile, 1000) == 0.5);
 
   // uniform drying: every cell at the boundary state
   const auto u = turgor::cell_moistures(turgor::CaseHardeningProfile::uniform(), b9.layer, 0.4);
-  for (double v : u) CHECK(v == doctest::Approx(0.4));
+  for (double v : u) CHECK(v == turgor::test::approx(0.4));
   CHECK(turgor::tissue_average_moisture(turgor::CaseHardeningProfile::uniform(), b9.layer, 0.4) ==
-        doctest::Approx(0.4));
+        turgor::test::approx(0.4));
 
   // fresh state: X/X0 = 1 everywhere, whatever the profile
   for (const auto& p : {turgor::CaseHardeningProfile{}, profile, turgor::CaseHardeningProfile{{0.0}}}) {
@@ -63,7 +65,7 @@ TEST_CASE("the boundary state for a tissue-average X/X0 inverts the average") {
   const turgor::CaseHardeningProfile profile;
   for (double bx : {0.3, 0.6, 1.0}) {
     const double avg = turgor::tissue_average_moisture(profile, t.layer, bx);
-    CHECK(turgor::boundary_moisture_for_average(profile, t.layer, avg) == doctest::Approx(bx).epsilon(1e-12));
+    CHECK(turgor::boundary_moisture_for_average(profile, t.layer, avg) == turgor::test::approx(bx).epsilon(1e-12));
   }
   // the mean fraction of the 23-cell tissue is (16 + 6 * 0.875 + 0.75) / 23: lower averages are
   // out of reach

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -47,7 +49,7 @@ void check_geometry(const TissueLayout& layout) {
           (layout.centres[static_cast<std::size_t>(a)] - layout.centres[static_cast<std::size_t>(b)]).norm();
       const bool listed = std::binary_search(list.begin(), list.end(), b);
       if (listed) {
-        CHECK(d == doctest::Approx(p).epsilon(1e-12));
+        CHECK(d == turgor::test::approx(p).epsilon(1e-12));
       } else {
         CHECK(d > 1.5 * p);
       }
@@ -77,8 +79,8 @@ TEST_CASE("the paper's 23-cell tissue: rows 5-4-5-4-5, ids bottom-left first, 16
     CHECK((b.y() > a.y() + 1e-12 || (std::abs(b.y() - a.y()) < 1e-12 && b.x() > a.x())));
   }
   // rows of 4 sit in the gaps of the rows of 5
-  CHECK(t.centres[5].x() == doctest::Approx(0.5 * pitch()));
-  CHECK(t.centres[5].y() == doctest::Approx(0.5 * std::sqrt(3.0) * pitch()));
+  CHECK(t.centres[5].x() == turgor::test::approx(0.5 * pitch()));
+  CHECK(t.centres[5].y() == turgor::test::approx(0.5 * std::sqrt(3.0) * pitch()));
   check_geometry(t);
 
   CHECK(count_layer(t, 0) == 16);
@@ -142,7 +144,7 @@ TEST_CASE("layout_from_positions sorts deterministically and refuses bad sets") 
 
   // negative rows: -1 is an odd row, shifted right like row 1
   const TissueLayout neg = turgor::layout_from_positions({{-1, 0}, {0, 0}, {0, 1}}, 1.0);
-  CHECK(neg.centres[0].x() == doctest::Approx(0.5));
+  CHECK(neg.centres[0].x() == turgor::test::approx(0.5));
   CHECK(count_edges(neg) == 3);
   check_geometry(neg);
 
@@ -179,7 +181,7 @@ TEST_CASE("facing edges: edge k of a cell faces edge k+3 of its neighbour, g apa
       const int kb = (k + 3) % 6;
       const turgor::Vec2 mid_b = 0.5 * (wb[static_cast<std::size_t>(kb * m)] +
                                         wb[static_cast<std::size_t>(((kb + 1) * m) % n_w)]);
-      CHECK((mid_b - mid_a).norm() == doctest::Approx(g).epsilon(1e-6));
+      CHECK((mid_b - mid_a).norm() == turgor::test::approx(g).epsilon(1e-6));
     }
   }
   CHECK_THROWS_AS(static_cast<void>(turgor::facing_edge(t, 0, 2)), turgor::ParameterError);
@@ -230,7 +232,7 @@ void check_bonds(const TissueLayout& t, int n_w, double gap = g) {
     CHECK(b.particle_a < n_w);
     CHECK(b.particle_b >= 0);
     CHECK(b.particle_b < n_w);
-    CHECK(b.rest_length == doctest::Approx(gap).epsilon(1e-9));
+    CHECK(b.rest_length == turgor::test::approx(gap).epsilon(1e-9));
     CHECK(bonded.insert({b.cell_a, b.particle_a, b.cell_b, b.particle_b}).second);
   }
 
@@ -352,5 +354,5 @@ TEST_CASE("pectin bonds are deterministic and refuse bad parameters") {
   CHECK_THROWS_AS(static_cast<void>(turgor::pectin_bond_count(-1, 96)), turgor::ParameterError);
   CHECK_THROWS_AS(static_cast<void>(turgor::lattice_pitch(perimeter, 0.0)), turgor::ParameterError);
   CHECK(turgor::lattice_pitch(perimeter, g) ==
-        doctest::Approx(2.0 * (perimeter / 6.0) * std::sqrt(3.0) / 2.0 + g).epsilon(1e-14));
+        turgor::test::approx(2.0 * (perimeter / 6.0) * std::sqrt(3.0) / 2.0 + g).epsilon(1e-14));
 }

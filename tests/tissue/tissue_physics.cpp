@@ -2,6 +2,8 @@
 // changes what the interior cell does.
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,7 +39,7 @@ TEST_CASE("a 3-cell tissue relaxes fresh with its pectin bonds intact and no int
   CHECK(tissue.interpenetrations() == 0);
   for (std::size_t c = 0; c < tissue.size(); ++c) {
     CHECK(tissue.cell(c).escaped_fluid_count() == 0);
-    CHECK(tissue.cell(c).mean_pressure() == doctest::Approx(p.turgor).epsilon(0.02));
+    CHECK(tissue.cell(c).mean_pressure() == turgor::test::approx(p.turgor).epsilon(0.02));
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include "turgor/transfer/concepts.hpp"
 
 static_assert(turgor::MassTransfer<turgor::OsmoticMassTransfer>);
@@ -17,15 +19,15 @@ TEST_CASE("A.18: flow stops at P = -Pi, enters below it, leaves above it") {
   CHECK(t.mass_rate(ac, rho, 2e5, pi_, 656) == 0.0);
   CHECK(t.mass_rate(ac, rho, 1e5, pi_, 656) > 0.0);  // under-pressured: water enters
   CHECK(t.mass_rate(ac, rho, 3e5, pi_, 656) < 0.0);
-  CHECK(t.mass_rate(ac, rho, 1e5, pi_, 656) == doctest::Approx(ac * 4e-6 * rho / 656.0 * 1e5));
+  CHECK(t.mass_rate(ac, rho, 1e5, pi_, 656) == turgor::test::approx(ac * 4e-6 * rho / 656.0 * 1e5));
   CHECK(turgor::OsmoticMassTransfer(8e-6).mass_rate(ac, rho, 1e5, pi_, 656) ==
-        doctest::Approx(2.0 * t.mass_rate(ac, rho, 1e5, pi_, 656)));
+        turgor::test::approx(2.0 * t.mass_rate(ac, rho, 1e5, pi_, 656)));
 }
 
 TEST_CASE("A_c is the total surface of the cylinder, P Z + 2A") {
   const double r = 80e-6, z = 100e-6;
   CHECK(turgor::cylinder_surface_area(2 * 3.141592653589793 * r, z, 3.141592653589793 * r * r) ==
-        doctest::Approx(2 * 3.141592653589793 * r * z + 2 * 3.141592653589793 * r * r));
+        turgor::test::approx(2 * 3.141592653589793 * r * z + 2 * 3.141592653589793 * r * r));
 }
 
 TEST_CASE("permeability must be non-negative") {

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -71,12 +73,12 @@ TEST_CASE("bending forces are the gradient of U = -2 k_b ln cos(dtheta/2), sum t
         xm[p][c] -= d;
         const double ep = b.energy(turgor::turning_angle(xp[0], xp[1], xp[2]));
         const double em = b.energy(turgor::turning_angle(xm[0], xm[1], xm[2]));
-        CHECK(fs[p][c] == doctest::Approx(-(ep - em) / (2 * d)).epsilon(1e-5).scale(1e-6 * fs[1].norm()));
+        CHECK(fs[p][c] == turgor::test::approx(-(ep - em) / (2 * d)).epsilon(1e-5).scale(1e-6 * fs[1].norm()));
       }
     }
     // outer particle magnitude is A.7's k_b tan(dtheta/2) / L
     const double theta = turgor::turning_angle(x[0], x[1], x[2]);
     const double l1 = (x[1] - x[0]).norm();
-    CHECK(f.previous.norm() == doctest::Approx(std::abs(2e-9 * std::tan(0.5 * (theta - 0.065))) / l1));
+    CHECK(f.previous.norm() == turgor::test::approx(std::abs(2e-9 * std::tan(0.5 * (theta - 0.065))) / l1));
   }
 }

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <cmath>
 
 #include "turgor/wall/concepts.hpp"
@@ -15,7 +17,7 @@ TEST_CASE("A.6 repulsion: f0 [(r0/r)^8 - (r0/r)^4] / r^2 inside r0, zero outside
   for (double frac : {0.5, 0.8, 0.95, 0.999}) {
     const double r = frac * r0;
     const double expected = f0 * (std::pow(r0 / r, 8) - std::pow(r0 / r, 4)) / (r * r);
-    CHECK(lj.factor(r * r) == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(lj.factor(r * r) == turgor::test::approx(expected).epsilon(1e-12));
     CHECK(lj.factor(r * r) > 0.0);
   }
   CHECK(lj.factor(r0 * r0) == 0.0);
@@ -27,7 +29,7 @@ TEST_CASE("radial stiffness matches a finite difference of the force magnitude")
   const turgor::LennardJonesRepulsion lj(f0, r0);
   const auto force = [&](double r) { return lj.factor(r * r) * r; };
   const double r = 0.9 * r0, d = 1e-6 * r0;
-  CHECK(lj.stiffness(0.9) == doctest::Approx(std::abs(force(r + d) - force(r - d)) / (2 * d)).epsilon(1e-5));
+  CHECK(lj.stiffness(0.9) == turgor::test::approx(std::abs(force(r + d) - force(r - d)) / (2 * d)).epsilon(1e-5));
 }
 
 TEST_CASE("attraction continues the 8-4 law beyond ra up to rc, joining repulsion continuously") {
@@ -40,7 +42,7 @@ TEST_CASE("attraction continues the 8-4 law beyond ra up to rc, joining repulsio
   for (double r : {1.1 * ra, std::pow(2.0, 0.25) * ra, 2.5 * ra}) {
     const double u = (r - ra) / (rc - ra);
     const double tail = f0 * (std::pow(ra / r, 8) - std::pow(ra / r, 4)) / (r * r);
-    CHECK(a.factor(r * r) == doctest::Approx(tail * (1 - u * u) * (1 - u * u)));
+    CHECK(a.factor(r * r) == turgor::test::approx(tail * (1 - u * u) * (1 - u * u)));
   }
   // the force vanishes continuously at the cutoff (no jump for a particle crossing rc)
   const double below = rc * (1.0 - 1e-6);

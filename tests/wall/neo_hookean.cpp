@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/approx.hpp"
+
 #include <string>
 
 #include "turgor/wall/concepts.hpp"
@@ -14,16 +16,16 @@ static_assert(!turgor::WallForce<BadWall>);
 
 TEST_CASE("A.2: no force at lambda = 1, tension when stretched, compression when shortened") {
   const turgor::NeoHookeanWall w(22.3e6, 106.7e-6, 2e-6);
-  CHECK(w.tension(1.0) == doctest::Approx(0.0).scale(1.0));
+  CHECK(w.tension(1.0) == turgor::test::approx(0.0).scale(1.0));
   CHECK(w.tension(1.1) > 0.0);
   CHECK(w.tension(0.9) < 0.0);
 }
 
 TEST_CASE("f(1.10) = 0.358 with alpha from A.3 (0.479 with alpha = 1)") {
   const turgor::NeoHookeanWall w(1.0, 1.0, 1.0);
-  CHECK(w.strain_function(1.1) == doctest::Approx(0.358).epsilon(2e-3));
-  CHECK(1.1 - 1.0 / std::pow(1.1, 5) == doctest::Approx(0.479).epsilon(2e-3));
-  CHECK(w.tension(1.1) == doctest::Approx(w.strain_function(1.1)));
+  CHECK(w.strain_function(1.1) == turgor::test::approx(0.358).epsilon(2e-3));
+  CHECK(1.1 - 1.0 / std::pow(1.1, 5) == turgor::test::approx(0.479).epsilon(2e-3));
+  CHECK(w.tension(1.1) == turgor::test::approx(w.strain_function(1.1)));
 }
 
 TEST_CASE("analytic stiffness equals a finite difference of the tension") {
@@ -32,9 +34,9 @@ TEST_CASE("analytic stiffness equals a finite difference of the tension") {
   for (double lambda : {0.6, 0.8, 1.0, 1.1, 1.4}) {
     const double d = 1e-6;
     const double fd = (w.tension(lambda + d) - w.tension(lambda - d)) / (2 * d) / l0;
-    CHECK(w.stiffness(lambda, l0) == doctest::Approx(fd).epsilon(1e-6));
+    CHECK(w.stiffness(lambda, l0) == turgor::test::approx(fd).epsilon(1e-6));
   }
-  CHECK(w.strain_function_derivative(1.0) == doctest::Approx(4.0));
+  CHECK(w.strain_function_derivative(1.0) == turgor::test::approx(4.0));
 }
 
 TEST_CASE("invalid G, Z0, T0 throw naming the parameter") {

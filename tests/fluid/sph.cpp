@@ -1,0 +1,89 @@
+#include "turgor/fluid/sph.hpp"
+
+#include <doctest/doctest.h>
+
+#include "../support/approx.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "turgor/kernels/quartic.hpp"
+
+using turgor::Vec2;
+
+namespace {
+/// Square lattice of spacing dx, (2n+1)^2 points centred on the origin (index 0 = centre).
+std::vector<Vec2> lattice(int n, double dx) {
+  std::vector<Vec2> p{Vec2::Zero()};
+  for (int j = -n; j <= n; ++j)
+    for (int i = -n; i <= n; ++i)
+      if (i != 0 || j != 0) p.emplace_back(i * dx, j * dx);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("A.10: the pressure pair term is antisymmetric and 1/Z-scaled") {
+  const double s = turgor::sph::pressure_factor(2e5, 1000.0, 1.5e5, 1001.0, 1e-4);
+  CHECK(s == turgor::test::approx(-(2e5 / 1e6 + 1.5e5 / (1001.0 * 1001.0)) / 1e-4));
+  CHECK(turgor::sph::pressure_factor(1.5e5, 1001.0, 2e5, 1000.0, 1e-4) == turgor::test::approx(s));
+  CHECK(turgor::sph::pressure_factor(2e5, 1000.0, 1.5e5, 1001.0, 2e-4) == turgor::test::approx(0.5 * s));
+}
+
+TEST_CASE("A.10 on a uniform lattice: an interior particle at uniform pressure feels no net force") {
+  const double dx = 5e-6, h = 1.3 * dx, rho = 1000.0, p = 2e5, z = 1e-4;
+  const double m = rho * dx * dx * z;
+  const turgor::QuarticKernel w{};
+  Vec2 a = Vec2::Zero();
+  double scale = 0.0;
+  const auto pts = lattice(4, dx);
+  for (std::size_t j = 1; j < pts.size(); ++j) {
+    const Vec2 x = pts[0] - pts[j];
+    const Vec2 grad = w.gradient(x, x.norm(), h);
+    const Vec2 term = m * turgor::sph::pressure_factor(p, rho, p, rho, z) * grad;
+    a += term;
+    scale += term.norm();
+  }
+  CHECK(a.norm() < 1e-12 * scale);
+}
+
+TEST_CASE("A.15 on a uniform lattice: a uniform dilation v = e x gives d rho*/dt -> -2 e rho*") {
+  // rho* = Z rho = m / dx^2 for the lattice; the exact divergence of v = e x is 2e. The lattice
+  // sum is a quadrature of the kernel's first moment: it approaches the exact value as h/dx
+  // grows (2.2 % low at the h0 = 1.3 dx the cell uses).
+  const double dx = 5e-6, z = 1e-4, rho = 1000.0, e = 10.0;  // e in 1/s
+  const double m = rho * dx * dx * z, rho_star = m / (dx * dx);
+  const turgor::QuarticKernel w{};
+  const auto relative_error = [&](double h_over_dx) {
+    const double h = h_over_dx * dx;
+    double rate = 0.0;
+    for (const Vec2& p : lattice(6, dx)) {
+      if (p.squaredNorm() == 0.0) continue;
+      const Vec2 x = -p;         // x_i - x_j with i at the origin
+      const Vec2 v_ij = e * x;   // v_i - v_j for v = e x
+      rate += turgor::sph::continuity_term(m, v_ij, w.gradient(x, x.norm(), h));
+    }
+    return std::abs(rate / (-2.0 * e * rho_star) - 1.0);
+  };
+  const double e13 = relative_error(1.3), e20 = relative_error(2.0);
+  MESSAGE("lattice divergence error: " << e13 << " at h = 1.3 dx, " << e20 << " at h = 2 dx");
+  CHECK(e13 < 0.03);
+  CHECK(e20 < e13);
+}
+
+TEST_CASE("A.11: viscosity damps relative motion (dW/dr < 0) and scales as (mu_i + mu_j)/(rho_i rho_j Z)") {
+  const turgor::QuarticKernel w{};
+  const double r = 4e-6, h = 6.5e-6;
+  const double f = turgor::sph::viscous_factor(0.05, 0.05, 1000.0, 1000.0, 1e-4, r, w.derivative(r, h));
+  CHECK(f < 0.0);  // a_i += m_j f v_ij opposes v_ij
+  CHECK(turgor::sph::viscous_factor(0.1, 0.1, 1000.0, 1000.0, 1e-4, r, w.derivative(r, h)) == turgor::test::approx(2.0 * f));
+}
+
+TEST_CASE("A.14: density rate from the 2-D rate, the height change and the mass change") {
+  const double rho = 1000.0, m = 2.4e-12, z = 1e-4;
+  // only the 2-D term: d rho/dt = (1/Z) d rho*/dt
+  CHECK(turgor::sph::density_rate(rho, m, z, 5.0, 0.0, 0.0) == turgor::test::approx(5.0 / z));
+  // a growing height at fixed rho* dilutes: -rho/Z dZ/dt
+  CHECK(turgor::sph::density_rate(rho, m, z, 0.0, 1e-3, 0.0) == turgor::test::approx(-rho / z * 1e-3));
+  // mass inflow at fixed volume raises the density in proportion: rho/m dm/dt
+  CHECK(turgor::sph::density_rate(rho, m, z, 0.0, 0.0, 1e-15) == turgor::test::approx(rho / m * 1e-15));
+}
