@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <exception>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "turgor/cell/cell.hpp"
@@ -206,7 +207,8 @@ class BasicTissue {
   template <class F>
   void for_each_cell(F&& f) {
     const auto n = static_cast<std::ptrdiff_t>(cells_.size());
-    std::vector<std::exception_ptr> errors(cells_.size());
+    std::vector<std::exception_ptr>& errors = cell_errors_;  // reused: no allocation per step
+    errors.assign(cells_.size(), nullptr);
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -217,8 +219,8 @@ class BasicTissue {
         errors[static_cast<std::size_t>(i)] = std::current_exception();
       }
     }
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
+    for (std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(std::exchange(e, nullptr));
   }
 
   [[nodiscard]] const Vec2& wall_x(int cell_id, int particle) const {
@@ -242,6 +244,7 @@ class BasicTissue {
   std::vector<Vec2> wall_points_;
   std::vector<double> fresh_area_;  // per cell [m^2], empty until set_fresh_reference
   std::vector<double> scale_;       // per cell: sqrt(A / A_fresh), 1 before the fresh state
+  std::vector<std::exception_ptr> cell_errors_;  // scratch of for_each_cell
   double pectin_stiffness_ = 0.0;
   double contact_strength_ = 0.0;
   double boundary_x_ = 1.0;
