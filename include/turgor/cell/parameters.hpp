@@ -92,6 +92,37 @@ struct CellParameters {
   }
 };
 
+/// Passes every primary parameter to `ar(name, field)` (io/checkpoint.hpp's archive
+/// interface), in a fixed order. A field added to CellParameters must be added here too.
+template <class Archive>
+void visit_fields(Archive& ar, CellParameters& p) {
+  ar("cell.wall_particles", p.wall_particles);
+  ar("cell.smoothing_ratio", p.smoothing_ratio);
+  ar("cell.hexagon_perimeter", p.hexagon_perimeter);
+  ar("cell.height", p.height);
+  ar("cell.wall_thickness", p.wall_thickness);
+  ar("cell.shear_modulus", p.shear_modulus);
+  ar("cell.beta", p.beta);
+  ar("cell.wall_density", p.wall_density);
+  ar("cell.damping_ratio", p.damping_ratio);
+  ar("cell.wall_inertia_scale", p.wall_inertia_scale);
+  ar("cell.bending_scale", p.bending_scale);
+  ar("cell.contraction_rigidity", p.contraction_rigidity);
+  ar("cell.contraction_ratio", p.contraction_ratio);
+  ar("cell.fluid_density", p.fluid_density);
+  ar("cell.compression_modulus", p.compression_modulus);
+  ar("cell.viscosity", p.viscosity);
+  ar("cell.turgor", p.turgor);
+  ar("cell.osmotic_potential", p.osmotic_potential);
+  ar("cell.permeability", p.permeability);
+  ar("cell.osmosis_per_particle", p.osmosis_per_particle);
+  ar("cell.contact_strength_ratio", p.contact_strength_ratio);
+  ar("cell.fluid_wall_contact_ratio", p.fluid_wall_contact_ratio);
+  ar("cell.wall_wall_contact_ratio", p.wall_wall_contact_ratio);
+  ar("cell.attraction_strength_ratio", p.attraction_strength_ratio);
+  ar("cell.attraction_cutoff_ratio", p.attraction_cutoff_ratio);
+}
+
 /// Numerics that follow from CellParameters (all SI).
 struct DerivedNumerics {
   double segment_length;      ///< L0 = hexagon perimeter / n_w [m]

@@ -39,11 +39,18 @@ struct TissueParameters {
   double pectin_thickness = 2.0e-6;
   double pectin_stiffness_ratio = 0.1;  ///< k_pectin / k_w, k_w the wall's axial stiffness at lambda = 1
   double contact_strength_ratio = 1.0;  ///< f0 of A.22 / f0 of the cell's fluid-wall contact
+  /// Relaxation device, not in the paper: a dashpot beside each pectin spring, gamma_p =
+  /// ratio 2 sqrt(k_pectin m_w) acting on the pair's relative velocity. It vanishes at rest, so
+  /// it leaves every equilibrium unchanged; without it nothing damps the motion of whole cells
+  /// against each other (the wall dashpot acts only within a cell) and tissue relaxations
+  /// stalled with KE/E_ref near 1e-5.
+  double pectin_damping_ratio = 0.0;
 
   void validate() const {
     detail::require_positive("pectin_thickness g [m]", pectin_thickness);
     detail::require_non_negative("pectin_stiffness_ratio (k_pectin/k_w)", pectin_stiffness_ratio);
     detail::require_non_negative("contact_strength_ratio (A.22)", contact_strength_ratio);
+    detail::require_non_negative("pectin_damping_ratio", pectin_damping_ratio);
   }
 };
 
@@ -51,6 +58,7 @@ template <class CellPolicies = DefaultCellPolicies>
 class BasicTissue {
  public:
   using CellType = BasicCell<CellPolicies>;
+  using policies = CellPolicies;
   using Integrator = typename CellPolicies::Integrator;
 
   /// Builds every cell of `layout` as the initial hexagon of `cell` at its lattice centre.
@@ -114,6 +122,10 @@ class BasicTissue {
     for (const CellType& c : cells_) e += c.kinetic_energy();
     return e;
   }
+  /// Zeroes every particle velocity of every cell (kinetic damping in relax()).
+  void stop_motion() noexcept {
+    for (CellType& c : cells_) c.stop_motion();
+  }
   /// Current length of every pectin bond [m], in bond order.
   [[nodiscard]] std::vector<double> bond_lengths() const {
     std::vector<double> l;
@@ -147,6 +159,14 @@ class BasicTissue {
       t.dashpot = std::min(t.dashpot, u.dashpot);
       t.contact = std::min(t.contact, u.contact);
       m_min = std::min(m_min, c.wall().mass);
+    }
+    // Dashpots: a corner particle carries two wall dashpots and up to two pectin dashpots;
+    // m / (2 sum gamma) keeps the cell's safety factor (m_w / (4 gamma) for two).
+    double gamma_p = 0.0;
+    for (const CellType& c : cells_) gamma_p = std::max(gamma_p, pectin_damping(c, c));
+    if (gamma_p > 0.0) {
+      for (const CellType& c : cells_)
+        t.dashpot = std::min(t.dashpot, c.wall().mass / (2.0 * (2.0 * c.damping() + 2.0 * gamma_p)));
     }
     if (pectin_stiffness_ > 0.0)
       t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + reference_wall_stiffness())));
@@ -198,6 +218,45 @@ class BasicTissue {
     compute_rates();
   }
 
+  // ---- checkpoint (io/checkpoint.hpp) ----------------------------------------------------
+  [[nodiscard]] static constexpr const char* checkpoint_kind() noexcept { return "tissue"; }
+  /// Passes the tissue's parameters, layout and every cell to `ar` (writing only; reading
+  /// goes through from_checkpoint).
+  template <class Archive>
+  void visit_checkpoint(Archive& ar) {
+    static_assert(!Archive::loading, "load a tissue with from_checkpoint");
+    visit_header(ar, tissue_, layout_);
+    std::size_t n = cells_.size();
+    ar("tissue.cells", n);
+    for (CellType& c : cells_) c.visit_checkpoint(ar);
+    visit_state(ar);
+  }
+  template <class Reader>
+  [[nodiscard]] static BasicTissue from_checkpoint(Reader& r) {
+    TissueParameters tp;
+    TissueLayout layout;
+    visit_header(r, tp, layout);
+    std::size_t n = 0;
+    r("tissue.cells", n);
+    if (n == 0 || n != layout.centres.size())
+      r.fail("cell count " + std::to_string(n) + " does not match the layout's " +
+             std::to_string(layout.centres.size()));
+    std::vector<CellType> cells;
+    cells.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) cells.push_back(CellType::from_checkpoint(r));
+    try {
+      tp.validate();
+    } catch (const ParameterError& e) {
+      r.fail(std::string("invalid tissue parameter: ") + e.what());
+    }
+    BasicTissue t(cells.front().parameters(), layout, tp);
+    t.cells_ = std::move(cells);
+    t.visit_state(r);
+    if (!t.fresh_area_.empty() && t.fresh_area_.size() != n) r.fail("fresh areas do not match the cell count");
+    if (t.scale_.size() != n) r.fail("length scales do not match the cell count");
+    return t;
+  }
+
   /// X/X0 of the boundary state last prepared (1 for the fresh tissue).
   [[nodiscard]] double boundary_moisture() const noexcept { return boundary_x_; }
 
@@ -231,8 +290,51 @@ class BasicTissue {
     for (int n : layout_.neighbours[id]) out.push_back(static_cast<std::size_t>(n));
     return out;
   }
+  /// gamma_p of the pectin dashpot between a particle of `a` and one of `b` [N s/m].
+  [[nodiscard]] double pectin_damping(const CellType& a, const CellType& b) const noexcept {
+    return tissue_.pectin_damping_ratio * 2.0 *
+           std::sqrt(pectin_stiffness_ * std::min(a.wall().mass, b.wall().mass));
+  }
   [[nodiscard]] double reference_wall_stiffness() const noexcept {
     return cells_.front().numerics().wall_stiffness;
+  }
+
+  template <class Archive>
+  static void visit_header(Archive& ar, TissueParameters& tp, TissueLayout& layout) {
+    ar("tissue.pectin_thickness", tp.pectin_thickness);
+    ar("tissue.pectin_stiffness_ratio", tp.pectin_stiffness_ratio);
+    ar("tissue.contact_strength_ratio", tp.contact_strength_ratio);
+    ar("tissue.pectin_damping_ratio", tp.pectin_damping_ratio);
+    ar("layout.pitch", layout.pitch);
+    std::vector<int> rows, columns;
+    for (const LatticePosition& q : layout.positions) {
+      rows.push_back(q.row);
+      columns.push_back(q.column);
+    }
+    ar("layout.rows", rows);
+    ar("layout.columns", columns);
+    std::vector<Vec2> centres = layout.centres;
+    ar("layout.centres", centres);
+    if constexpr (Archive::loading) {
+      if (rows.size() != columns.size() || rows.empty()) ar.fail("layout rows and columns differ in length");
+      if (!(layout.pitch > 0.0)) ar.fail("layout pitch is not positive");
+      std::vector<LatticePosition> positions;
+      for (std::size_t i = 0; i < rows.size(); ++i) positions.push_back({rows[i], columns[i]});
+      try {
+        layout = layout_from_positions(std::move(positions), layout.pitch);
+      } catch (const Error& e) {
+        ar.fail(std::string("invalid layout: ") + e.what());
+      }
+      if (centres.size() != layout.centres.size()) ar.fail("layout centres do not match its positions");
+      layout.centres = std::move(centres);  // the saved ones: a layout may sit anywhere
+    }
+  }
+  template <class Archive>
+  void visit_state(Archive& ar) {
+    ar("tissue.fresh_area", fresh_area_);
+    ar("tissue.scale", scale_);
+    ar("tissue.boundary_x", boundary_x_);
+    ar("tissue.steps", steps_);
   }
 
   CellParameters params_;
@@ -274,7 +376,8 @@ void BasicTissue<CellPolicies>::compute_rates() {
     if (!(len > 0.0)) continue;
     const double rest = b.rest_length * 0.5 * (scale_[static_cast<std::size_t>(b.cell_a)] +
                                                scale_[static_cast<std::size_t>(b.cell_b)]);
-    const Vec2 f = (-pectin_stiffness_ * (len - rest) / len) * d;  // on a
+    const Vec2 f = (-pectin_stiffness_ * (len - rest) / len) * d -
+                   pectin_damping(ca, cb) * (ca.wall().velocity[ka] - cb.wall().velocity[kb]);  // on a
     ca.wall().acceleration[ka] += f / ca.wall().mass;
     cb.wall().acceleration[kb] -= f / cb.wall().mass;
   }
