@@ -37,6 +37,8 @@ struct Options {
   // cells rescaled by different factors collide; docs/decisions.md), osmotic ones did not.
   std::string method = "osmotic";
   std::size_t max_steps = 400000;
+  /// Steps between kinetic-damping samples in the dried states (0 = off; relaxation.hpp).
+  std::size_t kinetic_damping = 0;
   bool figures = true;
 };
 
@@ -270,6 +272,7 @@ int run(const Options& opt, const Method& method) {
         bool ok = false;
         try {
           t.prepare_dried_state(x, profile, method);
+          settings.kinetic_damping_interval = opt.kinetic_damping;
           std::tie(steps, ok) = relax(t, name + " " + condition + " X/X0 = " + tag(x));
         } catch (const turgor::InstabilityError& e) {
           std::fprintf(stderr, "    %s %s X/X0 = %s: %s; skipping the rest of this condition\n",
@@ -330,6 +333,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  app.add_option("--kinetic-damping", opt.kinetic_damping,
+                 "steps between kinetic-damping samples in the dried states (0 = off)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))
       ->capture_default_str();
   app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   CLI11_PARSE(app, argc, argv);

@@ -13,6 +13,14 @@
 /// residuals (DESIGN.md §5.9); a stop request (std::stop_token) is honoured between steps and
 /// returns with `stopped` set. A non-finite kinetic energy throws InstabilityError naming the
 /// step. Progress goes to an optional observer; the library never prints.
+///
+/// Kinetic damping (Cundall's dynamic relaxation; off unless `kinetic_damping_interval` > 0):
+/// every `kinetic_damping_interval` steps the kinetic energy is sampled, and when it has fallen
+/// since the last sample (a peak has passed) every velocity is zeroed. It removes the slow,
+/// lightly damped sloshing of the fluid that otherwise keeps KE/E_ref near 1e-5 in dried tissue
+/// for 10^5 steps; it changes the path, not the equilibrium (tested in levers_physics). With
+/// it on, the kinetic-energy criterion uses the largest sample since the previous check, so a
+/// check just after a reset cannot pass on a momentarily still system.
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -47,6 +55,7 @@ struct RelaxationSettings {
   double dt_factor = 1.0;               ///< dt = dt_factor * stable dt (recomputed periodically)
   std::size_t dt_update_interval = 100; ///< steps between stable-dt updates
   double fixed_dt = 0.0;                ///< if > 0, use this dt and never update it [s]
+  std::size_t kinetic_damping_interval = 0;  ///< steps between kinetic-damping samples; 0 = off
   std::function<void(const RelaxationProgress&)> observer;  ///< called at every check
 };
 
@@ -59,6 +68,7 @@ struct RelaxationReport {
   double min_dt = 0.0;        ///< smallest step used [s]
   double area_drift = 0.0;
   double kinetic_energy = 0.0;  ///< KE / E_ref
+  std::size_t kinetic_damping_resets = 0;  ///< velocity resets by kinetic damping
   TimeStepLimits limits{};    ///< stable-step limits at the end
 };
 
@@ -95,6 +105,8 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   double dt = s.fixed_dt > 0.0 ? s.fixed_dt : s.dt_factor * cell.time_step_limits().stable();
   r.min_dt = dt;
   areas.push_back(std::abs(cell.polygon_area()));
+  double ke_last_sample = 0.0;  // kinetic damping: KE at the previous sample [J]
+  double ke_peak = 0.0;         // largest sample since the previous check [J]
   for (std::size_t n = 1; n <= s.max_steps; ++n) {
     if (stop.stop_requested()) {
       r.stopped = true;
@@ -107,8 +119,20 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     cell.step(dt);
     r.time += dt;
     r.steps = n;
+    if (s.kinetic_damping_interval > 0 && n % s.kinetic_damping_interval == 0) {
+      const double e = cell.kinetic_energy();
+      ke_peak = std::max(ke_peak, e);
+      if (e < ke_last_sample) {
+        cell.stop_motion();
+        ++r.kinetic_damping_resets;
+        ke_last_sample = 0.0;
+      } else {
+        ke_last_sample = e;
+      }
+    }
     if (n % s.check_interval != 0) continue;
-    const double ke = cell.kinetic_energy() / e_ref;
+    const double ke = std::max(cell.kinetic_energy(), ke_peak) / e_ref;
+    ke_peak = 0.0;
     if (!std::isfinite(ke)) {
       std::ostringstream msg;
       msg << "turgor: relaxation became unstable at step " << n << " (dt = " << dt
