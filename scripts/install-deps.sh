@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian packages turgor's build, tests, examples and figures need, when missing.
+# Installs the Debian packages turgor's build, tests, examples and figures need, when missing
+# (toml++ for scene files; clang and its runtime libraries for the scene fuzzer, scripts/fuzz.sh).
 # Called by both README commands and by .ci/run; safe to run again (does nothing when all
 # packages are present). Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev doctest-dev libbenchmark-dev libcli11-dev
-          python3-matplotlib python3-numpy)
+          python3-matplotlib python3-numpy libtomlplusplus-dev clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
