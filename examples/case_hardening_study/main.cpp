@@ -9,6 +9,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <stop_token>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +24,7 @@
 #include <tuple>
 #include <vector>
 
+#include <turgor/io/checkpoint.hpp>
 #include <turgor/materials/materials.hpp>
 #include <turgor/turgor.hpp>
 
@@ -38,8 +42,11 @@ struct Options {
   std::string method = "osmotic";
   std::size_t max_steps = 400000;
   /// Steps between kinetic-damping samples in the dried states (0 = off; relaxation.hpp).
-  std::size_t kinetic_damping = 0;
+  /// On the coarse apple tissue it cut the dried states from 119k-142k steps to 28k-43k for
+  /// the same A/A0 within 5e-4 (docs/decisions.md); the fresh inflation keeps plain dynamics.
+  std::size_t kinetic_damping = 10;
   bool figures = true;
+  bool resume = false;  ///< reuse DIR/checkpoints of a stopped run with the same options
 };
 
 int wall_particles_for(const std::string& resolution) {
@@ -200,6 +207,22 @@ void write_summary(const std::vector<CellRow>& rows, const fs::path& path) {
   table.write(path);
 }
 
+/// Set by SIGINT/SIGTERM; a watcher thread turns it into a stop request for relax(), which
+/// returns between steps. Finished states are already on disk; the current one is dropped.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_signal(int sig) {
+  g_interrupted = 1;
+  std::signal(sig, SIG_DFL);  // a second signal ends the program at once
+}
+
+/// What a checkpoint must agree on with the run that resumes from it.
+turgor::io::CheckpointMetadata fingerprint(const Options& opt) {
+  return {{"resolution", opt.resolution},
+          {"method", opt.method},
+          {"kinetic_damping", std::to_string(opt.kinetic_damping)},
+          {"format", "case_hardening_study 1"}};
+}
+
 template <class Method>
 int run(const Options& opt, const Method& method) {
   using clock = std::chrono::steady_clock;
@@ -207,28 +230,53 @@ int run(const Options& opt, const Method& method) {
   const int nw = wall_particles_for(opt.resolution);
   fs::create_directories(opt.out / "snapshots");
   fs::create_directories(opt.out / "figures");
+  fs::create_directories(opt.out / "checkpoints");
   std::vector<double> dried;
   for (double x : opt.states)
     if (x < 1.0) dried.push_back(x);
   std::sort(dried.begin(), dried.end(), std::greater<>());
+  dried.erase(std::unique(dried.begin(), dried.end()), dried.end());
   const std::size_t total_states = opt.materials.size() * (1 + 2 * dried.size());
-  std::size_t done_states = 0;
+  std::size_t done_states = 0, computed_states = 0;
   const auto progress = [&](const std::string& what) {
     const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
-    const double left = done_states > 0 ? elapsed / static_cast<double>(done_states) *
-                                              static_cast<double>(total_states - done_states)
-                                        : NAN;
+    const double left = computed_states > 0
+                            ? elapsed / static_cast<double>(computed_states) *
+                                  static_cast<double>(total_states - done_states)
+                            : NAN;
     std::fprintf(stderr, "[%zu/%zu states, %.0f s elapsed, ~%.0f s left] %s\n", done_states,
                  total_states, elapsed, left, what.c_str());
   };
 
+  std::stop_source stop;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::jthread watcher([&stop](std::stop_token own) {
+    while (!own.stop_requested()) {
+      if (g_interrupted) {
+        stop.request_stop();
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+
+  const turgor::io::CheckpointMetadata expected = fingerprint(opt);
+  // A finished state: relaxed now, or loaded from its checkpoint under --resume.
+  struct Finished {
+    std::size_t steps = 0;
+    bool converged = false;
+    bool interrupted = false;
+  };
+  const auto checkpoint_of = [&](const std::string& key) { return opt.out / "checkpoints" / (key + ".ckpt"); };
+
   std::vector<CellRow> rows;
-  bool all_converged = true;
+  bool all_converged = true, interrupted = false;
   for (const std::string& name : opt.materials) {
+    if (interrupted) break;
     const turgor::materials::Material m = turgor::materials::material(name, nw);
     const turgor::TissueLayout layout = turgor::paper_tissue_layout(
         turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
-    turgor::Tissue fresh(m.cell, layout, m.tissue);
     turgor::RelaxationSettings settings;
     settings.max_steps = opt.max_steps;
     std::string current;
@@ -237,25 +285,51 @@ int run(const Options& opt, const Method& method) {
         std::fprintf(stderr, "    %s: step %zu, dt %.2f ns, area drift %.1e, KE %.1e\n",
                      current.c_str(), p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy);
     };
-    const auto relax = [&](turgor::Tissue& t, const std::string& what) {
+    // Relaxes t (or, resuming, loads the state saved under `key`) and checkpoints the result.
+    const auto settle = [&](turgor::Tissue& t, const std::string& key, const std::string& what) {
+      const fs::path ck = checkpoint_of(key);
+      if (opt.resume && fs::exists(ck)) {
+        turgor::io::CheckpointMetadata meta;
+        t = turgor::io::load_checkpoint<turgor::Tissue>(ck, &meta);
+        for (const auto& [k, v] : expected) {
+          if (meta[k] != v)
+            throw turgor::IoError("--resume: checkpoint '" + ck.string() + "' was written with " + k +
+                                  " = '" + meta[k] + "', this run has '" + v +
+                                  "'; use the same options or another --out");
+        }
+        ++done_states;
+        std::fprintf(stderr, "    %s: resumed from %s\n", what.c_str(), ck.c_str());
+        return Finished{std::stoul(meta.at("steps")), meta.at("converged") == "true", false};
+      }
       current = what;
       progress(what);
+      Finished f;
       try {
-        const auto r = turgor::relax(t, settings);
-        ++done_states;
-        return std::make_pair(r.steps, true);
+        const auto r = turgor::relax(t, settings, stop.get_token());
+        if (r.stopped) return Finished{r.steps, false, true};
+        f = {r.steps, true, false};
       } catch (const turgor::ConvergenceError& e) {
         std::fprintf(stderr, "    %s: %s\n", what.c_str(), e.what());
-        ++done_states;
-        return std::make_pair(e.steps(), false);
+        f = {e.steps(), false, false};
       }
+      turgor::io::CheckpointMetadata meta = expected;
+      meta["steps"] = std::to_string(f.steps);
+      meta["converged"] = f.converged ? "true" : "false";
+      turgor::io::save_checkpoint(ck, t, meta);
+      ++done_states;
+      ++computed_states;
+      return f;
     };
-    // A state that blows up cannot be measured: the condition stops there, is reported, and
-    // the study exits non-zero; what finished before is kept.
-    const std::vector<double> ones(fresh.size(), 1.0);
-    const auto [fresh_steps, fresh_ok] = relax(fresh, name + " fresh");
-    all_converged = all_converged && fresh_ok;
+    turgor::Tissue fresh(m.cell, layout, m.tissue);
+    settings.kinetic_damping_interval = 0;  // the fresh inflation is a large transient
+    const Finished fresh_run = settle(fresh, name + "_fresh", name + " fresh");
+    if (fresh_run.interrupted) {
+      interrupted = true;
+      break;
+    }
+    all_converged = all_converged && fresh_run.converged;
     fresh.set_fresh_reference();
+    const std::vector<double> ones(fresh.size(), 1.0);
     for (const std::string condition : {"uniform", "case_hardened"}) {
       const turgor::CaseHardeningProfile profile =
           condition == std::string("uniform") ? turgor::CaseHardeningProfile{{1.0}}
@@ -263,27 +337,32 @@ int run(const Options& opt, const Method& method) {
       std::ostringstream xyz;
       std::vector<std::pair<double, std::string>> series;
       const std::string stem = name + "_" + condition;
-      append_rows(rows, fresh, name, condition, 1.0, ones, fresh_steps, fresh_ok);
+      append_rows(rows, fresh, name, condition, 1.0, ones, fresh_run.steps, fresh_run.converged);
       write_snapshot(fresh, ones, opt.out / "snapshots" / (stem + "_1.00.vtp"), xyz, 1.0);
       series.emplace_back(1.0, stem + "_1.00.vtp");
       turgor::Tissue t = fresh;
+      settings.kinetic_damping_interval = opt.kinetic_damping;
       for (double x : dried) {
-        std::size_t steps = 0;
-        bool ok = false;
+        Finished f;
         try {
           t.prepare_dried_state(x, profile, method);
-          settings.kinetic_damping_interval = opt.kinetic_damping;
-          std::tie(steps, ok) = relax(t, name + " " + condition + " X/X0 = " + tag(x));
+          f = settle(t, stem + "_" + tag(x), name + " " + condition + " X/X0 = " + tag(x));
         } catch (const turgor::InstabilityError& e) {
+          // A state that blows up cannot be measured: the condition stops there, is reported,
+          // and the study exits non-zero; what finished before is kept.
           std::fprintf(stderr, "    %s %s X/X0 = %s: %s; skipping the rest of this condition\n",
                        name.c_str(), condition.c_str(), tag(x).c_str(), e.what());
           all_converged = false;
           ++done_states;
           break;
         }
-        all_converged = all_converged && ok;
+        if (f.interrupted) {
+          interrupted = true;
+          break;
+        }
+        all_converged = all_converged && f.converged;
         const std::vector<double> xs = turgor::cell_moistures(profile, layout.layer, x);
-        append_rows(rows, t, name, condition, x, xs, steps, ok);
+        append_rows(rows, t, name, condition, x, xs, f.steps, f.converged);
         write_snapshot(t, xs, opt.out / "snapshots" / (stem + "_" + tag(x) + ".vtp"), xyz, x);
         series.emplace_back(x, stem + "_" + tag(x) + ".vtp");
         write_study(rows, opt.out / "study.csv");  // finished states are kept as they come
@@ -292,11 +371,20 @@ int run(const Options& opt, const Method& method) {
       turgor::io::write_pvd(opt.out / "snapshots" / (stem + ".pvd"), series);
       turgor::io::write_atomically(opt.out / "snapshots" / (stem + ".xyz"),
                                    [&](std::ostream& o) { o << xyz.str(); });
+      if (interrupted) break;
     }
   }
+  watcher.request_stop();
   write_study(rows, opt.out / "study.csv");
   write_summary(rows, opt.out / "summary.csv");
   const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
+  if (interrupted) {
+    std::fprintf(stderr,
+                 "case_hardening_study: interrupted after %zu of %zu states (%.0f s); finished "
+                 "states are in %s; run again with --resume to continue\n",
+                 done_states, total_states, elapsed, opt.out.c_str());
+    return 130;
+  }
   std::fprintf(stderr, "case_hardening_study: %zu states in %.0f s; wrote %s\n", done_states,
                elapsed, opt.out.c_str());
   if (opt.figures) {
@@ -339,6 +427,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))
       ->capture_default_str();
   app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
+  app.add_flag("--resume", opt.resume,
+               "continue a stopped run: states with a checkpoint in DIR/checkpoints are loaded, "
+               "not recomputed");
   CLI11_PARSE(app, argc, argv);
   opt.out = out;
   try {

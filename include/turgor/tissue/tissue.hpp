@@ -44,7 +44,7 @@ struct TissueParameters {
   /// it leaves every equilibrium unchanged; without it nothing damps the motion of whole cells
   /// against each other (the wall dashpot acts only within a cell) and tissue relaxations
   /// stalled with KE/E_ref near 1e-5.
-  double pectin_damping_ratio = 0.0;
+  double pectin_damping_ratio = 0.5;
 
   void validate() const {
     detail::require_positive("pectin_thickness g [m]", pectin_thickness);

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The study interrupted by SIGINT keeps every finished state, leaves no half-written or empty
+# file, exits 130, and --resume finishes it with the same study.csv and summary.csv as an
+# uninterrupted run, loading (not recomputing) each finished state.
+# usage: resume.sh STUDY_EXE WORK_DIR
+# A tiny step cap keeps it cheap: states end unconverged (exit 2), which is fine here - the
+# check is that both paths give the same bytes.
+set -euo pipefail
+exe=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+args=(--resolution coarse --materials apple --states 0.3 --max-steps 1000 --no-figures)
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+
+fail() { echo "resume.sh: FAIL: $*" >&2; exit 1; }
+
+set +e
+"$exe" "${args[@]}" --out "$work/whole" 2> "$work/whole.log"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "uninterrupted run exited $rc, expected 2 (unconverged at the step cap); log: $(tail -n 5 "$work/whole.log")"
+
+"$exe" "${args[@]}" --out "$work/cut" 2> "$work/cut.log" &
+pid=$!
+# Interrupt once the fresh state is checkpointed (each state takes about a second).
+for _ in $(seq 1 600); do
+  n=$(find "$work/cut/checkpoints" -name '*.ckpt' 2>/dev/null | wc -l)
+  [ "$n" -ge 1 ] && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+kill -INT "$pid" 2>/dev/null || true
+set +e
+wait "$pid"
+rc=$?
+set -e
+[ "$rc" -eq 130 ] || fail "interrupted run exited $rc, expected 130; log: $(tail -n 5 "$work/cut.log")"
+grep -q "run again with --resume" "$work/cut.log" || fail "no resume hint in the log"
+kept=$(find "$work/cut/checkpoints" -name '*.ckpt' | wc -l)
+[ "$kept" -ge 1 ] && [ "$kept" -lt 3 ] || fail "$kept checkpoints after the interrupt, expected 1..2"
+leftovers=$(find "$work/cut" -name '*.tmp.*' | wc -l)
+[ "$leftovers" -eq 0 ] || fail "$leftovers temporary files left behind"
+empty=$(find "$work/cut" -type f -empty | wc -l)
+[ "$empty" -eq 0 ] || fail "$empty empty files left behind"
+[ -s "$work/cut/study.csv" ] || fail "no study.csv for the finished states"
+
+set +e
+"$exe" "${args[@]}" --out "$work/cut" --resume 2> "$work/resume.log"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "resumed run exited $rc, expected 2; log: $(tail -n 5 "$work/resume.log")"
+resumed=$(grep -c "resumed from" "$work/resume.log" || true)
+[ "$resumed" -eq "$kept" ] || fail "$resumed states loaded, $kept were checkpointed"
+cmp "$work/whole/study.csv" "$work/cut/study.csv" || fail "study.csv differs from the uninterrupted run"
+cmp "$work/whole/summary.csv" "$work/cut/summary.csv" || fail "summary.csv differs from the uninterrupted run"
+rows=$(($(wc -l < "$work/cut/study.csv") - 1))
+[ "$rows" -eq $((2 * 2 * 23)) ] || fail "study.csv has $rows rows, expected 2 conditions x 2 states x 23 cells"
+
+# A resume with other options is refused before anything is recomputed.
+set +e
+"$exe" --resolution coarse --materials apple --states 0.3 --max-steps 1000 --no-figures \
+  --method fixed_mass --out "$work/cut" --resume 2> "$work/mismatch.log"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "a resume with another method exited $rc, expected 1"
+grep -q "method" "$work/mismatch.log" || fail "the refusal does not name the option"
+echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical)"
