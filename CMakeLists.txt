@@ -38,6 +38,24 @@ if(TURGOR_USE_OPENMP AND OpenMP_CXX_FOUND)
   set(TURGOR_WITH_OPENMP ON)
 endif()
 
+# Optional component: scene files (include/turgor/scene/scene.hpp) need toml++ (Debian
+# libtomlplusplus-dev). It is used header-only (TOML_HEADER_ONLY=1), not through the package's
+# CMake target, which links its shared library: instrumented builds (sanitizers, the fuzzer)
+# then compile the parser with the same flags as the code that calls it. turgor::turgor itself
+# still needs only Eigen; turgor::scene is for the project's own examples and tests.
+find_path(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h)
+if(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR)
+  add_library(turgor_scene INTERFACE)
+  add_library(turgor::scene ALIAS turgor_scene)
+  target_link_libraries(turgor_scene INTERFACE turgor::turgor)
+  target_include_directories(turgor_scene SYSTEM INTERFACE ${TURGOR_TOMLPLUSPLUS_INCLUDE_DIR})
+  target_compile_definitions(turgor_scene INTERFACE TOML_HEADER_ONLY=1)
+else()
+  message(STATUS "turgor: toml++ not found (libtomlplusplus-dev): no scene files, no scene tests")
+endif()
+# libFuzzer target for the scene parser (tests/fuzz, scripts/fuzz.sh); needs clang++.
+option(TURGOR_BUILD_FUZZERS "Build the libFuzzer targets (clang++ only)" OFF)
+
 # Package export: find_package(turgor CONFIG REQUIRED) from an install prefix or the build tree.
 set(TURGOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/turgor)
 install(TARGETS turgor EXPORT turgorTargets)

@@ -1,0 +1,365 @@
+// Scene files: round trip, unit conversion, presets, merging and every error class.
+#include "../support/approx.hpp"
+#include "../support/scratch_dir.hpp"
+#include "turgor/scene/scene.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "turgor/materials/materials.hpp"
+
+namespace sc = turgor::scene;
+using turgor::SceneError;
+
+namespace {
+
+/// The message of the SceneError that parsing `text` as `name` throws (fails the test if none).
+std::string error_of(std::string_view text, std::string_view name = "test.toml") {
+  try {
+    (void)sc::parse_scene(text, name);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  FAIL("no SceneError for: " << text);
+  return {};
+}
+
+bool contains(const std::string& s, std::string_view part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("the default scene prints, parses back identically and prints identically") {
+  const sc::Scene s;
+  const std::string text = sc::to_toml(s);
+  const sc::Scene again = sc::parse_scene(text, "defaults.toml");
+  CHECK(again == s);
+  CHECK(sc::to_toml(again) == text);
+  // Every key of the printed scene is commented (unit, meaning, range).
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(" = ") != std::string::npos && line.front() != '#') CHECK(contains(line, "  # "));
+}
+
+TEST_CASE("the default scene is the apple preset, bit for bit in SI") {
+  const turgor::materials::Material m = sc::to_material(sc::Scene{});
+  const turgor::materials::Material a = turgor::materials::apple_material(96);
+  CHECK(m.name == "apple");
+  CHECK(m.cell.wall_particles == 96);
+  CHECK(m.cell.hexagon_perimeter == a.cell.hexagon_perimeter);
+  CHECK(m.cell.height == a.cell.height);
+  CHECK(m.cell.shear_modulus == a.cell.shear_modulus);
+  CHECK(m.cell.contraction_rigidity == a.cell.contraction_rigidity);
+  CHECK(m.cell.turgor == a.cell.turgor);
+  CHECK(m.cell.osmotic_potential == a.cell.osmotic_potential);
+  CHECK(m.cell.permeability == a.cell.permeability);
+  CHECK(m.cell.osmosis_per_particle == a.cell.osmosis_per_particle);
+  CHECK(m.tissue.pectin_thickness == a.tissue.pectin_thickness);
+  CHECK(m.tissue.pectin_stiffness_ratio == a.tissue.pectin_stiffness_ratio);
+  CHECK(m.fresh_moisture_dry_basis == a.fresh_moisture_dry_basis);
+  // ... and so is a printed default scene read back.
+  const turgor::materials::Material r =
+      sc::to_material(sc::parse_scene(sc::to_toml(sc::Scene{}), "printed.toml"));
+  CHECK(r.cell.hexagon_perimeter == a.cell.hexagon_perimeter);
+  CHECK(r.cell.shear_modulus == a.cell.shear_modulus);
+  CHECK(r.cell.height == a.cell.height);
+}
+
+TEST_CASE("keys in practical units convert to SI") {
+  const sc::Scene s = sc::parse_scene(R"(
+[cell]
+hexagon_perimeter_um = 500
+height_um = 100.0
+wall_thickness_um = 1.5
+shear_modulus_mpa = 30
+compression_modulus_mpa = 2.5
+turgor_kpa = 150
+osmotic_potential_kpa = -120.5
+viscosity_pa_s = 0.1
+permeability_m_per_pa_s = 2e-6
+contraction_rigidity_n = 0.2
+wall_density_kg_per_m3 = 1200
+fluid_density_kg_per_m3 = 1050
+fresh_moisture_kg_per_kg = 6
+[tissue]
+pectin_thickness_um = 1.25
+pectin_stiffness_ratio = 0.2
+)",
+                                      "units.toml");
+  const turgor::materials::Material m = sc::to_material(s);
+  // Hand-computed: um -> 1e-6 m, MPa -> 1e6 Pa, kPa -> 1e3 Pa.
+  CHECK(m.cell.hexagon_perimeter == turgor::test::approx(500e-6).epsilon(1e-15));
+  CHECK(m.cell.height == turgor::test::approx(100e-6).epsilon(1e-15));
+  CHECK(m.cell.wall_thickness == turgor::test::approx(1.5e-6).epsilon(1e-15));
+  CHECK(m.cell.shear_modulus == 30e6);
+  CHECK(m.cell.compression_modulus == 2.5e6);
+  CHECK(m.cell.turgor == 150e3);
+  CHECK(m.cell.osmotic_potential == -120.5e3);
+  CHECK(m.cell.viscosity == 0.1);
+  CHECK(m.cell.permeability == 2e-6);
+  CHECK(m.cell.contraction_rigidity == 0.2);
+  CHECK(m.cell.wall_density == 1200.0);
+  CHECK(m.cell.fluid_density == 1050.0);
+  CHECK(m.fresh_moisture_dry_basis == 6.0);
+  CHECK(m.tissue.pectin_thickness == turgor::test::approx(1.25e-6).epsilon(1e-15));
+  CHECK(m.tissue.pectin_stiffness_ratio == 0.2);
+  // Values not given stay the apple preset's.
+  CHECK(m.cell.beta == turgor::materials::apple(96).beta);
+  CHECK(m.cell.contraction_ratio == turgor::materials::apple(96).contraction_ratio);
+}
+
+TEST_CASE("a scene with overrides round-trips") {
+  const sc::Scene s = sc::parse_scene(R"(
+material = "carrot"
+method = "fixed_mass"
+resolution = "coarse"
+states = [1, 0.7, 0.35]
+[output]
+directory = "out \"dir\"\\x"
+figures = false
+[relaxation]
+max_steps = 1234
+kinetic_damping = 50
+area_drift_tolerance = 3e-5
+[cell]
+osmosis_per_particle = false
+contraction_ratio = 0.123456789012345
+turgor_kpa = 0.1
+[layout]
+kind = "positions"
+positions = [[0, 0], [0, 1], [1, 0], [-1, 0]]
+[case_hardening]
+fractions = [1.0, 0.5, 0.0]
+)",
+                                      "overrides.toml");
+  CHECK(s.material == "carrot");
+  CHECK(s.method == sc::Method::fixed_mass);
+  CHECK(s.cell.wall_particles == 48);
+  CHECK(s.states == std::vector<double>{1.0, 0.7, 0.35});
+  CHECK(s.output.directory == "out \"dir\"\\x");
+  CHECK_FALSE(s.output.figures);
+  CHECK(s.relaxation.max_steps == 1234);
+  CHECK(s.relaxation.kinetic_damping == 50);
+  CHECK(s.relaxation.area_drift_tolerance == 3e-5);
+  CHECK_FALSE(s.cell.osmosis_per_particle);
+  CHECK(s.cell.contraction_ratio == 0.123456789012345);
+  CHECK(s.layout.kind == sc::LayoutKind::positions);
+  REQUIRE(s.layout.positions.size() == 4);
+  CHECK(s.layout.positions[3] == turgor::LatticePosition{-1, 0});
+  CHECK(s.case_hardening == std::vector<double>{1.0, 0.5, 0.0});
+  // Carrot's preset where the file says nothing.
+  const turgor::materials::Material m = sc::to_material(s);
+  const turgor::materials::Material c = turgor::materials::carrot_material(48);
+  CHECK(m.cell.shear_modulus == c.cell.shear_modulus);
+  CHECK(m.cell.wall_thickness == c.cell.wall_thickness);
+  CHECK(m.tissue.pectin_thickness == c.tissue.pectin_thickness);
+  CHECK(m.cell.turgor == 100.0);
+  CHECK(sc::tissue_layout(s, m).cell_count() == 4);
+
+  const std::string text = sc::to_toml(s);
+  const sc::Scene again = sc::parse_scene(text, "printed.toml");
+  CHECK(again == s);
+  CHECK(sc::to_toml(again) == text);
+}
+
+TEST_CASE("the file applies on top of the program's defaults") {
+  sc::Scene defaults;
+  defaults.method = sc::Method::fixed_mass;
+  defaults.output.directory = "program_out";
+  defaults.cell.contraction_ratio = 0.4;
+  CHECK(sc::parse_scene("", "empty.toml", defaults) == defaults);
+  const sc::Scene s = sc::parse_scene("[cell]\nturgor_kpa = 100\n", "one.toml", defaults);
+  CHECK(s.method == sc::Method::fixed_mass);
+  CHECK(s.output.directory == "program_out");
+  CHECK(s.cell.contraction_ratio == 0.4);
+  CHECK(s.cell.turgor_kpa == 100.0);
+  // Naming a material restarts [cell] and [tissue] from its preset.
+  const sc::Scene g = sc::parse_scene("material = \"grape\"\n", "grape.toml", defaults);
+  CHECK(sc::to_material(g).cell.turgor == turgor::materials::grape_material().cell.turgor);
+  CHECK(g.cell.contraction_ratio == turgor::materials::grape_material().cell.contraction_ratio);
+}
+
+TEST_CASE("block layouts and resolutions") {
+  const sc::Scene s =
+      sc::parse_scene("resolution = \"fine\"\n[layout]\nkind = \"block\"\nrows = 2\ncolumns = 3\n", "b.toml");
+  CHECK(s.cell.wall_particles == 192);
+  CHECK(sc::resolution_of(s) == sc::Resolution::fine);
+  CHECK(sc::tissue_layout(s, sc::to_material(s)).cell_count() == 6);
+  CHECK(sc::tissue_layout(sc::Scene{}, sc::to_material(sc::Scene{})).cell_count() == 23);
+}
+
+TEST_CASE("unknown keys are refused with file, line and key") {
+  const std::string top = error_of("material = \"apple\"\nmaterail = \"apple\"\n", "typo.toml");
+  CHECK(contains(top, "typo.toml:2:"));
+  CHECK(contains(top, "'materail'"));
+  CHECK(contains(top, "unknown key"));
+  CHECK(contains(top, "valid keys: material"));
+  const std::string cell = error_of("[cell]\nturgor_kpa = 200\nturgr_kpa = 200\n", "cell.toml");
+  CHECK(contains(cell, "cell.toml:3:"));
+  CHECK(contains(cell, "'cell.turgr_kpa'"));
+  CHECK(contains(cell, "turgor_kpa"));
+  const std::string unit = error_of("[cell]\nturgor = 200000\n");  // SI name without its unit
+  CHECK(contains(unit, "'cell.turgor'"));
+  CHECK(contains(error_of("[tissue]\npectin_thickness = 2e-6\n"), "'tissue.pectin_thickness'"));
+  CHECK(contains(error_of("[layout]\nshape = \"paper\"\n"), "'layout.shape'"));
+  CHECK(contains(error_of("[cells]\n"), "'cells'"));
+  CHECK(contains(error_of("[output]\ndir = \"x\"\n"), "'output.dir'"));
+}
+
+TEST_CASE("wrong types are refused with the value and the expected type") {
+  const std::string s = error_of("\n[cell]\nturgor_kpa = \"high\"\n", "type.toml");
+  CHECK(contains(s, "type.toml:3:"));
+  CHECK(contains(s, "'cell.turgor_kpa'"));
+  CHECK(contains(s, "\"high\""));
+  CHECK(contains(s, "a number"));
+  // A float where an integer is expected is refused; an integer for a float is accepted.
+  const std::string f = error_of("[cell]\nwall_particles = 96.0\n");
+  CHECK(contains(f, "'cell.wall_particles'"));
+  CHECK(contains(f, "an integer"));
+  CHECK(contains(f, "96.0"));
+  CHECK(sc::parse_scene("[cell]\nturgor_kpa = 200\n", "int.toml").cell.turgor_kpa == 200.0);
+  CHECK(contains(error_of("method = 1\n"), "'method'"));
+  CHECK(contains(error_of("states = 0.5\n"), "an array"));
+  CHECK(contains(error_of("states = [1.0, \"x\"]\n"), "'states[1]'"));
+  CHECK(contains(error_of("cell = 3\n"), "a table"));
+  CHECK(contains(error_of("[cell]\nosmosis_per_particle = 1\n"), "a boolean"));
+  CHECK(contains(error_of("[layout]\npositions = [[0, 0, 1]]\n"), "[row, column]"));
+  CHECK(contains(error_of("[cell]\nturgor_kpa = 9007199254740993\n"), "exactly representable"));
+}
+
+TEST_CASE("values out of range are refused with file, line, key, value and range") {
+  const std::string t = error_of("# turgor\n[cell]\nturgor_kpa = -5\n", "range.toml");
+  CHECK(contains(t, "range.toml:3:"));
+  CHECK(contains(t, "'cell.turgor_kpa'"));
+  CHECK(contains(t, "-5.0"));
+  CHECK(contains(t, "(0, inf)"));
+  const std::string b = error_of("[cell]\nbeta = 1.5\n");
+  CHECK(contains(b, "'cell.beta'"));
+  CHECK(contains(b, "1.5"));
+  CHECK(contains(b, "[0, 1]"));
+  const std::string n = error_of("[cell]\nwall_particles = 4\n");
+  CHECK(contains(n, "[12, 100000]"));
+  CHECK(contains(n, "value 4"));
+  CHECK(contains(error_of("[cell]\nosmotic_potential_kpa = 10\n"), "(-inf, 0]"));
+  CHECK(contains(error_of("[cell]\nheight_um = nan\n"), "'cell.height_um'"));
+  CHECK(contains(error_of("[cell]\nshear_modulus_mpa = inf\n"), "'cell.shear_modulus_mpa'"));
+  CHECK(contains(error_of("[tissue]\npectin_stiffness_ratio = -1\n"), "'tissue.pectin_stiffness_ratio'"));
+  const std::string st = error_of("\nstates = [1.0, 1.5]\n", "states.toml");
+  CHECK(contains(st, "states.toml:2:"));
+  CHECK(contains(st, "'states[1]'"));
+  CHECK(contains(st, "1.5"));
+  CHECK(contains(st, "(0, 1]"));
+  CHECK(contains(error_of("states = []\n"), "at least one"));
+  const std::string fr = error_of("[case_hardening]\nfractions = [1.0, 2.0]\n");
+  CHECK(contains(fr, "'case_hardening.fractions'"));
+  CHECK(contains(fr, "[0, 1]"));
+  CHECK(contains(error_of("[relaxation]\nmax_steps = 0\n"), "[1, 100000000]"));
+  CHECK(contains(error_of("[relaxation]\narea_drift_tolerance = 0\n"), "(0, inf)"));
+  CHECK(contains(error_of("material = \"banana\"\n"), "apple, potato, carrot, grape"));
+  CHECK(contains(error_of("method = \"dry\"\n"), "osmotic, fixed_mass"));
+  CHECK(contains(error_of("resolution = \"ultra\"\n"), "coarse"));
+  CHECK(contains(error_of("resolution = \"fine\"\n[cell]\nwall_particles = 48\n"), "contradicts"));
+  CHECK(contains(error_of("[layout]\nkind = \"block\"\nrows = 0\n"), "'layout.rows'"));
+  const std::string lay =
+      error_of("[layout]\nkind = \"positions\"\npositions = [[0, 0], [4, 4]]\n", "lay.toml");
+  CHECK(contains(lay, "lay.toml:3:"));
+  CHECK(contains(lay, "edge-connected"));
+  CHECK(contains(error_of("[layout]\nkind = \"positions\"\n"), "'layout'"));  // no positions
+}
+
+TEST_CASE("SceneError carries file, line and key") {
+  try {
+    (void)sc::parse_scene("\n\n[cell]\nturgor_kpa = -1\n", "fields.toml");
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(e.source() == "fields.toml");
+    CHECK(e.line() == 4);
+    CHECK(e.key() == "cell.turgor_kpa");
+  }
+}
+
+TEST_CASE("syntax errors name file and line") {
+  const std::string s = error_of("material = \"apple\"\nstates = [1.0, 0.5\n", "syntax.toml");
+  CHECK(contains(s, "syntax.toml:"));
+  CHECK(contains(s, "syntax error"));
+  CHECK(contains(error_of("a = 1\na = 2\n", "dup.toml"), "dup.toml:2:"));
+  CHECK(contains(error_of(std::string_view("x = \"\xff\"\n")), "syntax error"));
+}
+
+TEST_CASE("load_scene reads files and names the ones it cannot read") {
+  turgor::test::ScratchDir dir("scene");
+  const std::filesystem::path file = dir.path / "my.toml";
+  {
+    std::ofstream out(file);
+    out << "method = \"fixed_mass\"\n[cell]\nturgor_kpa = 180\n";
+  }
+  const sc::Scene s = sc::load_scene(file);
+  CHECK(s.method == sc::Method::fixed_mass);
+  CHECK(s.cell.turgor_kpa == 180.0);
+  const std::filesystem::path missing = dir.path / "missing.toml";
+  try {
+    (void)sc::load_scene(missing);
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(contains(e.what(), missing.string()));
+    CHECK(contains(e.what(), "no such file"));
+  }
+  try {
+    (void)sc::load_scene(dir.path);
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(contains(e.what(), "directory"));
+  }
+  {
+    std::ofstream out(file);
+    out << "[cell]\nheight_um = -1\n";
+  }
+  try {
+    (void)sc::load_scene(file);
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(contains(e.what(), file.string() + ":2:"));
+  }
+}
+
+TEST_CASE("validate checks scenes changed in code, e.g. by command-line options") {
+  sc::Scene s;
+  s.cell.contraction_ratio = 2.0;
+  try {
+    sc::validate(s, "command line");
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK(contains(e.what(), "command line"));
+    CHECK(contains(e.what(), "'cell.contraction_ratio'"));
+    CHECK(contains(e.what(), "[0, 1]"));
+  }
+  sc::Scene ok;
+  ok.cell.wall_particles = 24;
+  CHECK_NOTHROW(sc::validate(ok));
+  CHECK(sc::to_material(ok).cell.wall_particles == 24);
+}
+
+TEST_CASE("non-ASCII characters: only in comments and one-line strings") {
+  // toml++ 3.3.0 has undefined behaviour on some of these outside strings (see scene.hpp).
+  const std::string m = error_of("[cell]\nheight_um = 5\xc2\xb5m\n", "micro.toml");
+  CHECK(contains(m, "micro.toml:2:14:"));
+  CHECK(contains(m, "non-ASCII"));
+  CHECK(contains(error_of("[output]\ndirectory = \"\"\"a\\\n  \xc3\xa9\"\"\"\n"), "non-ASCII"));
+  const sc::Scene s = sc::parse_scene(
+      "\xEF\xBB\xBF# r\xc3\xa9sum\xc3\xa9 \xc2\xb5m\n[output]\ndirectory = \"r\xc3\xa9sultats\"\n", "utf8.toml");
+  CHECK(s.output.directory == "r\xc3\xa9sultats");
+  CHECK(sc::parse_scene(sc::to_toml(s), "again.toml") == s);
+  // Quotes inside strings do not confuse the check.
+  CHECK(sc::parse_scene("[output]\ndirectory = '''a\"#b'''\n", "q.toml").output.directory == "a\"#b");
+}
+
+TEST_CASE("a quote inside a bare value does not open a string for non-ASCII characters") {
+  CHECK(contains(error_of("[output]\ndirectory =0\"r\xc3\xa9sultats\"\n"), "non-ASCII"));
+  CHECK(contains(error_of("x = 1=\"\xc3\xa9\"\n"), "non-ASCII"));
+  CHECK(contains(error_of("x = [1, a=\"\xc3\xa9\"]\n"), "non-ASCII"));
+  CHECK(sc::parse_scene("output = {directory=\"\xc3\xa9\", figures=false}\n", "i.toml").output.directory ==
+        "\xc3\xa9");
+}
