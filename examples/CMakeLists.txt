@@ -1,11 +1,25 @@
 find_package(CLI11 REQUIRED)
+# The example programs read scene files (--scene): they need toml++.
+if(NOT TARGET turgor::scene)
+  message(FATAL_ERROR "the examples read TOML scene files and need toml++ (Debian "
+                      "libtomlplusplus-dev, scripts/install-deps.sh); or pass -DTURGOR_BUILD_EXAMPLES=OFF")
+endif()
 
 add_executable(single_cell single_cell/main.cpp)
-target_link_libraries(single_cell PRIVATE turgor::turgor CLI11::CLI11)
+target_link_libraries(single_cell PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
 turgor_set_warnings(single_cell)
 target_compile_definitions(single_cell PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(case_hardening_study case_hardening_study/main.cpp)
-target_link_libraries(case_hardening_study PRIVATE turgor::turgor CLI11::CLI11)
+target_link_libraries(case_hardening_study PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
 turgor_set_warnings(case_hardening_study)
 target_compile_definitions(case_hardening_study PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+
+# Scene files through the program: --print-scene round trip, option overrides, refused files.
+if(TURGOR_BUILD_TESTS)
+  add_test(NAME scene_single_cell_cli
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:single_cell>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scene_cli_scratch
+      -P ${PROJECT_SOURCE_DIR}/tests/scene/cli.cmake)
+  set_tests_properties(scene_single_cell_cli PROPERTIES LABELS "fast")
+endif()

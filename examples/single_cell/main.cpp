@@ -4,18 +4,27 @@
 // wall masses are set for the state, the drying method imposes turgor, osmotic potential and
 // permeability, and the cell relaxes again. The table on stdout and DIR/single_cell.csv have
 // one row per state, fresh first; DIR/single_cell_<x>.vtp are ParaView snapshots.
+//
+// Every parameter can come from a TOML scene file (--scene FILE, docs/scene.md); options given
+// on the command line override the file, and --print-scene prints the merged scene and exits.
+// DIR/scene.toml records the effective scene of each run.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include <turgor/turgor.hpp>
+#include <turgor/materials/materials.hpp>
+#include <turgor/scene/scene.hpp>
 
 namespace {
 
@@ -104,14 +113,17 @@ std::string state_tag(double x) {
   return buf;
 }
 
-struct Options {
-  int wall_particles = 96;
-  std::size_t max_steps = 400000;
-  double area_tolerance = turgor::RelaxationSettings{}.area_drift_tolerance;
-  double ke_tolerance = turgor::RelaxationSettings{}.kinetic_energy_tolerance;
-  double wall_inertia_scale = 1.0;
-  std::optional<double> contraction_ratio;  // a/b of A.8; the apple preset's when not given
-};
+/// The built-in defaults: the apple cell at 96 wall particles, fixed-mass drying to
+/// X/X0 = 0.8, 0.6, 0.4, 0.3. A scene file and the command line change them.
+turgor::scene::Scene default_scene() {
+  turgor::scene::Scene s;
+  s.material = "apple";
+  s.method = turgor::scene::Method::fixed_mass;
+  s.states = {1.0, 0.8, 0.6, 0.4, 0.3};
+  s.output.directory = "single_cell_out";
+  s.relaxation.max_steps = 400000;
+  return s;
+}
 
 /// Draws DIR/single_cell.png with scripts/plot_single_cell.py when Debian's Python and
 /// matplotlib are there; says so and carries on when they are not.
@@ -128,25 +140,31 @@ void plot(const std::filesystem::path& out) {
 }
 
 template <class Method>
-int run(const Method& method, const Options& opt, const std::filesystem::path& out) {
-  const int wall_particles = opt.wall_particles;
+int run(const Method& method, const turgor::scene::Scene& scene) {
   using clock = std::chrono::steady_clock;
-  turgor::CellParameters params = turgor::materials::apple(wall_particles);
-  params.wall_inertia_scale = opt.wall_inertia_scale;
-  if (opt.contraction_ratio) params.contraction_ratio = *opt.contraction_ratio;
+  const std::filesystem::path out = scene.output.directory;
+  const turgor::CellParameters params = turgor::scene::to_material(scene).cell;
   turgor::Cell cell(params);
   std::filesystem::create_directories(out);
+  turgor::io::write_atomically(out / "scene.toml",
+                               [&](std::ostream& o) { o << turgor::scene::to_toml(scene); });
   std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n",
                cell.fluid().size(), cell.wall().size(), std::string(Method::name).c_str());
 
-  const std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
+  // The fresh state first, then the scene's dried states from wettest to driest, each
+  // starting from the previous equilibrium.
+  std::vector<double> states{1.0};
+  for (double x : scene.states)
+    if (x < 1.0) states.push_back(x);
+  std::sort(states.begin() + 1, states.end(), std::greater<>());
+  states.erase(std::unique(states.begin(), states.end()), states.end());
   std::vector<Row> rows;
   bool all_converged = true;
   for (double x : states) {
     turgor::RelaxationSettings settings;
-    settings.max_steps = opt.max_steps;
-    settings.area_drift_tolerance = opt.area_tolerance;
-    settings.kinetic_energy_tolerance = opt.ke_tolerance;
+    settings.max_steps = static_cast<std::size_t>(scene.relaxation.max_steps);
+    settings.area_drift_tolerance = scene.relaxation.area_drift_tolerance;
+    settings.kinetic_energy_tolerance = scene.relaxation.kinetic_energy_tolerance;
     const auto t0 = clock::now();
     settings.observer = [&](const turgor::RelaxationProgress& p) {
       if (p.steps % 10000 != 0) return;
@@ -212,46 +230,82 @@ int run(const Method& method, const Options& opt, const std::filesystem::path& o
   table.write(out / "single_cell.csv");
   std::fprintf(stderr, "single_cell: wrote %s and %zu snapshots (.vtp, ParaView)\n",
                (out / "single_cell.csv").c_str(), rows.size());
-  plot(out);
+  if (scene.output.figures) plot(out);
   return all_converged ? 0 : 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"One apple cell relaxed fresh and dried to X/X0 = 0.8, 0.6, 0.4, 0.3"};
-  std::string method = "fixed_mass";
-  std::string out = "single_cell_out";
-  Options opt;
-  app.add_option("--method", method, "drying method")
+  namespace sc = turgor::scene;
+  CLI::App app{"One cell relaxed fresh and dried (default: apple, X/X0 = 0.8, 0.6, 0.4, 0.3)"};
+  // The variables start at the built-in defaults so that --help shows them; only the options
+  // actually given (count() > 0) are applied, on top of the scene file.
+  const sc::Scene defaults = default_scene();
+  std::string scene_file;
+  bool print_scene = false;
+  std::string method(sc::name(defaults.method));
+  std::string out = defaults.output.directory;
+  int wall_particles = defaults.cell.wall_particles;
+  double area_tolerance = defaults.relaxation.area_drift_tolerance;
+  double ke_tolerance = defaults.relaxation.kinetic_energy_tolerance;
+  double wall_inertia_scale = defaults.cell.wall_inertia_scale;
+  double contraction_ratio = defaults.cell.contraction_ratio;
+  std::size_t max_steps = static_cast<std::size_t>(defaults.relaxation.max_steps);
+  app.add_option("--scene", scene_file,
+                 "TOML scene file (docs/scene.md); the options below override it");
+  app.add_flag("--print-scene", print_scene,
+               "print the effective scene (defaults, file and options merged) and exit");
+  CLI::Option* o_method = app.add_option("--method", method, "drying method")
       ->check(CLI::IsMember({"osmotic", "fixed_mass"}))
       ->capture_default_str();
-  app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_option("--wall-particles", opt.wall_particles, "wall particles per cell (>= 12)")
+  CLI::Option* o_out = app.add_option("--out", out, "output directory")->capture_default_str();
+  CLI::Option* o_nw = app.add_option("--wall-particles", wall_particles, "wall particles per cell (>= 12)")
       ->check(CLI::Range(12, 100000))
       ->capture_default_str();
-  app.add_option("--area-tolerance", opt.area_tolerance,
+  CLI::Option* o_area = app.add_option("--area-tolerance", area_tolerance,
                  "relative area drift over the 5000-step window that counts as converged")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--ke-tolerance", opt.ke_tolerance,
+  CLI::Option* o_ke = app.add_option("--ke-tolerance", ke_tolerance,
                  "kinetic energy / (P_T0 A_hex Z0) that counts as converged")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--wall-inertia-scale", opt.wall_inertia_scale,
+  CLI::Option* o_inertia = app.add_option("--wall-inertia-scale", wall_inertia_scale,
                  "relaxation lever: multiply the wall mass (raises the wall's stable dt)")
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
-  app.add_option("--contraction-ratio", opt.contraction_ratio,
-                 "a/b of A.8 (calibration; default: the apple preset's 0.5)")
+  CLI::Option* o_contraction = app.add_option("--contraction-ratio", contraction_ratio,
+                 "a/b of A.8 (calibration; default: the material preset's)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--max-steps", opt.max_steps, "step cap per state")
+  CLI::Option* o_steps = app.add_option("--max-steps", max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  sc::Scene scene = defaults;
   try {
-    if (method == "osmotic") return run(turgor::OsmoticDrying{}, opt, out);
-    return run(turgor::FixedMassDrying{}, opt, out);
+    // Everything is read and checked before anything is simulated or written.
+    if (!scene_file.empty()) scene = sc::load_scene(scene_file, defaults);
+    if (o_method->count() > 0) scene.method = *sc::method_from_name(method);
+    if (o_out->count() > 0) scene.output.directory = out;
+    if (o_nw->count() > 0) scene.cell.wall_particles = wall_particles;
+    if (o_area->count() > 0) scene.relaxation.area_drift_tolerance = area_tolerance;
+    if (o_ke->count() > 0) scene.relaxation.kinetic_energy_tolerance = ke_tolerance;
+    if (o_inertia->count() > 0) scene.cell.wall_inertia_scale = wall_inertia_scale;
+    if (o_contraction->count() > 0) scene.cell.contraction_ratio = contraction_ratio;
+    if (o_steps->count() > 0) scene.relaxation.max_steps = static_cast<std::int64_t>(max_steps);
+    sc::validate(scene, scene_file.empty() ? "command line" : scene_file + " and the command line");
+  } catch (const turgor::Error& e) {
+    std::fprintf(stderr, "single_cell: error: %s\n", e.what());
+    return 1;
+  }
+  if (print_scene) {
+    std::fputs(sc::to_toml(scene).c_str(), stdout);
+    return 0;
+  }
+  try {
+    if (scene.method == sc::Method::osmotic) return run(turgor::OsmoticDrying{}, scene);
+    return run(turgor::FixedMassDrying{}, scene);
   } catch (const turgor::Error& e) {
     std::fprintf(stderr, "single_cell: error: %s\n", e.what());
     return 1;

@@ -1,0 +1,58 @@
+# The single_cell program with scene files (run by ctest, see examples/CMakeLists.txt):
+# --print-scene output is accepted back by --scene and prints identically, options override the
+# file, and a bad file exits non-zero before anything is written.
+# -DEXE=<single_cell> -DWORK=<scratch dir>
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(run_ok out)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "single_cell ${ARGN}: exit ${rc}: ${e}")
+  endif()
+  set(${out} "${o}" PARENT_SCOPE)
+endfunction()
+function(require text part)
+  string(FIND "${text}" "${part}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected '${part}' in:\n${text}")
+  endif()
+endfunction()
+
+# Options alone; printed scene accepted back and printed identically.
+run_ok(a --print-scene --method osmotic --wall-particles 48 --out ${WORK}/never)
+require("${a}" "method = \"osmotic\"")
+require("${a}" "wall_particles = 48 ")
+file(WRITE ${WORK}/a.toml "${a}")
+run_ok(b --scene ${WORK}/a.toml --print-scene)
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "--print-scene of a printed scene differs")
+endif()
+
+# The file sets values; options given override them; options not given do not.
+file(WRITE ${WORK}/f.toml "method = \"osmotic\"\n[cell]\ncontraction_ratio = 0.3\nturgor_kpa = 150\n[relaxation]\nmax_steps = 777\n")
+run_ok(c --scene ${WORK}/f.toml --print-scene --method fixed_mass --max-steps 999)
+require("${c}" "method = \"fixed_mass\"")
+require("${c}" "max_steps = 999 ")
+require("${c}" "contraction_ratio = 0.3 ")
+require("${c}" "turgor_kpa = 150.0 ")
+run_ok(d --scene ${WORK}/f.toml --print-scene)
+require("${d}" "method = \"osmotic\"")
+require("${d}" "max_steps = 777 ")
+
+# A bad file: non-zero exit, message with file, line and key, nothing written.
+file(WRITE ${WORK}/bad.toml "[output]\ndirectory = \"${WORK}/out\"\n[cell]\nturgor_kpa = -1\n")
+execute_process(COMMAND ${EXE} --scene ${WORK}/bad.toml RESULT_VARIABLE rc ERROR_VARIABLE e)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "a bad scene was accepted")
+endif()
+require("${e}" "bad.toml:4:")
+require("${e}" "cell.turgor_kpa")
+if(EXISTS ${WORK}/out OR EXISTS ${WORK}/never)
+  message(FATAL_ERROR "an output folder was created for a refused scene or --print-scene")
+endif()
+execute_process(COMMAND ${EXE} --scene ${WORK}/missing.toml RESULT_VARIABLE rc ERROR_VARIABLE e)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "a missing scene file was accepted")
+endif()
+require("${e}" "missing.toml")
+file(REMOVE_RECURSE ${WORK})
