@@ -23,3 +23,12 @@ if(TURGOR_BUILD_TESTS)
       -P ${PROJECT_SOURCE_DIR}/tests/scene/cli.cmake)
   set_tests_properties(scene_single_cell_cli PROPERTIES LABELS "fast")
 endif()
+
+# The study interrupted by SIGINT keeps its finished states and --resume completes it with the
+# same output as an uninterrupted run (tests/study/resume.sh).
+if(TURGOR_BUILD_TESTS)
+  add_test(NAME study_interrupt_resume
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/study/resume.sh $<TARGET_FILE:case_hardening_study>
+      ${CMAKE_CURRENT_BINARY_DIR}/resume_scratch)
+  set_tests_properties(study_interrupt_resume PROPERTIES LABELS "physics" TIMEOUT 600)
+endif()

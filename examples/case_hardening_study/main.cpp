@@ -26,6 +26,7 @@
 
 #include <turgor/io/checkpoint.hpp>
 #include <turgor/materials/materials.hpp>
+#include <turgor/scene/scene.hpp>
 #include <turgor/turgor.hpp>
 
 namespace fs = std::filesystem;
@@ -47,7 +48,21 @@ struct Options {
   std::size_t kinetic_damping = 10;
   bool figures = true;
   bool resume = false;  ///< reuse DIR/checkpoints of a stopped run with the same options
+  /// The effective scene (built-in defaults, then --scene FILE, then the options given): the
+  /// fields above are read back from it; it also carries material overrides, the layout, the
+  /// case-hardening profile and the relaxation tolerances.
+  turgor::scene::Scene scene;
 };
+
+/// The study's built-in defaults as a scene (docs/scene.md).
+turgor::scene::Scene default_scene() {
+  turgor::scene::Scene s;
+  s.method = turgor::scene::Method::osmotic;
+  s.output.directory = "study";
+  s.relaxation.kinetic_damping = static_cast<std::int64_t>(Options{}.kinetic_damping);
+  s.relaxation.max_steps = static_cast<std::int64_t>(Options{}.max_steps);
+  return s;
+}
 
 int wall_particles_for(const std::string& resolution) {
   if (resolution == "coarse") return 48;
@@ -217,9 +232,12 @@ extern "C" void on_signal(int sig) {
 
 /// What a checkpoint must agree on with the run that resumes from it.
 turgor::io::CheckpointMetadata fingerprint(const Options& opt) {
+  turgor::scene::Scene physics = opt.scene;
+  physics.output = {};  // where and whether figures go does not change a state
   return {{"resolution", opt.resolution},
           {"method", opt.method},
           {"kinetic_damping", std::to_string(opt.kinetic_damping)},
+          {"scene", turgor::scene::to_toml(physics)},
           {"format", "case_hardening_study 1"}};
 }
 
@@ -227,10 +245,11 @@ template <class Method>
 int run(const Options& opt, const Method& method) {
   using clock = std::chrono::steady_clock;
   const auto started = clock::now();
-  const int nw = wall_particles_for(opt.resolution);
   fs::create_directories(opt.out / "snapshots");
   fs::create_directories(opt.out / "figures");
   fs::create_directories(opt.out / "checkpoints");
+  turgor::io::write_atomically(opt.out / "scene.toml",
+                               [&](std::ostream& o) { o << turgor::scene::to_toml(opt.scene); });
   std::vector<double> dried;
   for (double x : opt.states)
     if (x < 1.0) dried.push_back(x);
@@ -274,11 +293,19 @@ int run(const Options& opt, const Method& method) {
   bool all_converged = true, interrupted = false;
   for (const std::string& name : opt.materials) {
     if (interrupted) break;
-    const turgor::materials::Material m = turgor::materials::material(name, nw);
-    const turgor::TissueLayout layout = turgor::paper_tissue_layout(
-        turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
+    // This material's scene: the scene's own material keeps the file's overrides; another one
+    // named by --materials restarts [cell] and [tissue] from its preset, keeping the rest.
+    const turgor::scene::Scene per =
+        name == opt.scene.material
+            ? opt.scene
+            : turgor::scene::parse_scene("material = \"" + name + "\"\n", "--materials", opt.scene);
+    const turgor::materials::Material m = turgor::scene::to_material(per);
+    const turgor::TissueLayout layout = turgor::scene::tissue_layout(per, m);
+    const turgor::CaseHardeningProfile hardened = turgor::scene::case_hardening_profile(per);
     turgor::RelaxationSettings settings;
     settings.max_steps = opt.max_steps;
+    settings.area_drift_tolerance = per.relaxation.area_drift_tolerance;
+    settings.kinetic_energy_tolerance = per.relaxation.kinetic_energy_tolerance;
     std::string current;
     settings.observer = [&](const turgor::RelaxationProgress& p) {
       if (p.steps % 20000 == 0)
@@ -332,8 +359,7 @@ int run(const Options& opt, const Method& method) {
     const std::vector<double> ones(fresh.size(), 1.0);
     for (const std::string condition : {"uniform", "case_hardened"}) {
       const turgor::CaseHardeningProfile profile =
-          condition == std::string("uniform") ? turgor::CaseHardeningProfile{{1.0}}
-                                              : turgor::CaseHardeningProfile{};
+          condition == std::string("uniform") ? turgor::CaseHardeningProfile{{1.0}} : hardened;
       std::ostringstream xyz;
       std::vector<std::pair<double, std::string>> series;
       const std::string stem = name + "_" + condition;
@@ -406,32 +432,74 @@ int main(int argc, char** argv) {
   CLI::App app{"The four-material case-hardening study on the paper's 23-cell tissue"};
   Options opt;
   std::string out = opt.out.string();
-  app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_option("--resolution", opt.resolution, "48 / 96 / 192 wall particles per cell")
+  std::string scene_file;
+  bool print_scene = false;
+  app.add_option("--scene", scene_file, "TOML scene file (docs/scene.md); options given override it");
+  app.add_flag("--print-scene", print_scene, "print the effective scene (TOML) and exit");
+  auto* o_out = app.add_option("--out", out, "output directory")->capture_default_str();
+  auto* o_res = app.add_option("--resolution", opt.resolution, "48 / 96 / 192 wall particles per cell")
       ->check(CLI::IsMember({"coarse", "paper", "fine"}))
       ->capture_default_str();
-  app.add_option("--materials", opt.materials, "comma-separated subset of apple,potato,carrot,grape")
+  auto* o_mat = app.add_option("--materials", opt.materials, "comma-separated subset of apple,potato,carrot,grape")
       ->delimiter(',')
       ->check(CLI::IsMember({"apple", "potato", "carrot", "grape"}));
-  app.add_option("--states", opt.states, "boundary X/X0 states in (0, 1] (1.0 is always computed)")
+  auto* o_states = app.add_option("--states", opt.states, "boundary X/X0 states in (0, 1] (1.0 is always computed)")
       ->delimiter(',')
       ->check(CLI::Range(1e-9, 1.0));
-  app.add_option("--method", opt.method, "drying method")
+  auto* o_method = app.add_option("--method", opt.method, "drying method")
       ->check(CLI::IsMember({"osmotic", "fixed_mass"}))
       ->capture_default_str();
-  app.add_option("--max-steps", opt.max_steps, "step cap per state")
+  auto* o_steps = app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
       ->capture_default_str();
-  app.add_option("--kinetic-damping", opt.kinetic_damping,
+  auto* o_kd = app.add_option("--kinetic-damping", opt.kinetic_damping,
                  "steps between kinetic-damping samples in the dried states (0 = off)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))
       ->capture_default_str();
-  app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
+  auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume,
                "continue a stopped run: states with a checkpoint in DIR/checkpoints are loaded, "
                "not recomputed");
   CLI11_PARSE(app, argc, argv);
-  opt.out = out;
+  // Built-in defaults, then the scene file, then only the options actually given; everything
+  // is checked before anything is created or written.
+  namespace sc = turgor::scene;
+  try {
+    sc::Scene scene = default_scene();
+    if (!scene_file.empty()) scene = sc::load_scene(scene_file, scene);
+    if (o_out->count()) scene.output.directory = out;
+    if (o_res->count()) scene.cell.wall_particles = wall_particles_for(opt.resolution);
+    if (o_states->count()) scene.states = opt.states;
+    if (o_method->count()) scene.method = *sc::method_from_name(opt.method);
+    if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
+    if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
+    if (o_fig->count()) scene.output.figures = opt.figures;
+    sc::validate(scene, scene_file.empty() ? std::string("the command line")
+                                           : scene_file + " and the command line");
+    if (!o_mat->count() && !scene_file.empty()) opt.materials = {scene.material};
+    for (const std::string& name : opt.materials)  // each material's preset must be valid too
+      if (name != scene.material)
+        (void)sc::to_material(sc::parse_scene("material = \"" + name + "\"\n", "--materials", scene));
+    if (scene.cell.wall_particles % 6 != 0)
+      throw turgor::ParameterError("cell.wall_particles (a tissue needs a multiple of 6)",
+                                   scene.cell.wall_particles, "{12, 18, 24, ...}");
+    if (print_scene) {
+      std::fputs(sc::to_toml(scene).c_str(), stdout);
+      return 0;
+    }
+    opt.out = scene.output.directory;
+    opt.states = scene.states;
+    opt.method = std::string(sc::name(scene.method));
+    opt.max_steps = static_cast<std::size_t>(scene.relaxation.max_steps);
+    opt.kinetic_damping = static_cast<std::size_t>(scene.relaxation.kinetic_damping);
+    opt.figures = scene.output.figures;
+    const auto res = sc::resolution_of(scene);
+    opt.resolution = res ? std::string(sc::name(*res)) : std::to_string(scene.cell.wall_particles);
+    opt.scene = std::move(scene);
+  } catch (const turgor::Error& e) {
+    std::fprintf(stderr, "case_hardening_study: error: %s\n", e.what());
+    return 1;
+  }
   try {
     if (opt.method == "osmotic") return run(opt, turgor::OsmoticDrying{});
     return run(opt, turgor::FixedMassDrying{});
