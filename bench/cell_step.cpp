@@ -6,6 +6,8 @@
 
 #include <turgor/turgor.hpp>
 
+#include "common.hpp"
+
 namespace {
 
 struct NoBendingPolicies : turgor::DefaultCellPolicies {
@@ -42,17 +44,18 @@ turgor::BasicCell<Policies> prepared_cell(int wall_particles) {
 
 template <class Policies>
 void cell_step(benchmark::State& state) {
+  const double heap0 = turgor_bench::heap_bytes();
   auto cell = prepared_cell<Policies>(static_cast<int>(state.range(0)));
+  const double heap = turgor_bench::heap_bytes() - heap0 + static_cast<double>(sizeof(cell));
   const double dt = 0.5 * cell.time_step_limits().stable();
   for (auto _ : state) {
     cell.step(dt);
     benchmark::DoNotOptimize(cell.fluid().position.data());
   }
+  // fluid + wall + virtual (wall-midpoint) particles: every point of the neighbour search.
   const double particles = static_cast<double>(cell.fluid().size() + 2 * cell.wall().size());
-  state.counters["particles"] = particles;
-  state.counters["ns_per_particle_step"] = benchmark::Counter(
-      particles * static_cast<double>(state.iterations()) * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  turgor_bench::set_step_counters(state, particles, static_cast<double>(cell.fluid().size()));
+  state.counters["bytes_per_particle"] = heap / particles;
 }
 
 }  // namespace
