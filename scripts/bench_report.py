@@ -9,6 +9,9 @@ and from CPU time, which is the better guide on a loaded machine), the thread sp
 fluid_block, the growth exponent of tissue_step cost with particle count (least-squares
 slope of log time against log particles), bytes per particle, the neighbour-search and
 kernel figures, and the issue's targets met or missed.
+
+"cpu" is Google Benchmark's cpu_time: the CPU time of the benchmark's own thread, so for a
+threads:2 row it leaves out the OpenMP worker. Compare threads with the wall-clock column.
 """
 import json
 import math
