@@ -21,15 +21,45 @@
 /// for 10^5 steps; it changes the path, not the equilibrium (tested in levers_physics). With
 /// it on, the kinetic-energy criterion uses the largest sample since the previous check, so a
 /// check just after a reset cannot pass on a momentarily still system.
+///
+/// Guards (docs/decisions.md "Guards"): the NaN, kinetic-energy and density guards run every
+/// `guard_interval` steps (default 10) and the escape guard every `escape_interval` steps
+/// (default 100, it costs O(n_f n_w)); 0 turns either off. An instability of an explicit step
+/// grows within tens of steps (dt = 2x the dashpot limit: NaN by step 48), so the guards that
+/// can act must look often. Each inspects every cell (a Tissue's cells one by one) and either
+/// stops the run with an InstabilityError that names the step, the cell and particle where
+/// known, the quantity and its value, or reduces dt:
+///  - non-finite state (NaN/Inf in a position, velocity, density or mass): stop. Nothing of a
+///    non-finite state can be saved, and there is no earlier state to return to.
+///  - runaway kinetic energy, KE/E_ref above `max_kinetic_energy`, or above
+///    `kinetic_energy_growth_floor` and grown by more than `kinetic_energy_growth` since the
+///    previous guard check: reduce dt. dt_factor (or fixed_dt) is halved and every velocity
+///    zeroed (the energy of the growing mode is removed, as kinetic damping does: it changes
+///    the path, not the equilibrium); after `max_dt_reductions` halvings the next firing stops.
+///    This is the one guard a smaller step can cure: an explicit step past its stable limit
+///    shows first as exponentially growing kinetic energy.
+///  - density error max |rho/rho0 - 1| above `max_density_error`: stop. At 30 % compression
+///    the Tait fluid is no longer the weakly compressible protoplasm the model assumes (P - P_T
+///    = 5.3 K); a smaller step does not decompress it.
+///  - a fluid particle outside its own wall polygon: stop. The wall repels it from outside
+///    as well, so it cannot come back, and it no longer loads its wall.
+/// An InstabilityError raised inside a step (the cell's own check, a neighbour search refusing a
+/// NaN position) is rethrown with the relaxation step and the first non-finite quantity. The
+/// guards change nothing while they do not fire. Their cost is measured by bench/guards.cpp
+/// (docs/extremes.md); RelaxationReport carries the peaks they saw, to judge the bounds.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <span>
 #include <sstream>
 #include <stop_token>
+#include <string>
 #include <utility>
 
 #include "turgor/cell/time_step.hpp"
+#include "turgor/geometry/polygon.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/core/error.hpp"
 
@@ -56,6 +86,14 @@ struct RelaxationSettings {
   std::size_t dt_update_interval = 100; ///< steps between stable-dt updates
   double fixed_dt = 0.0;                ///< if > 0, use this dt and never update it [s]
   std::size_t kinetic_damping_interval = 0;  ///< steps between kinetic-damping samples; 0 = off
+  // --- guards (file comment; docs/decisions.md "Guards") ---------------------------------
+  std::size_t guard_interval = 10;      ///< steps between NaN, kinetic-energy and density checks; 0 = off
+  std::size_t escape_interval = 100;    ///< steps between escape checks (O(n_f n_w)); 0 = off
+  double max_density_error = 0.3;       ///< density guard (stop): max |rho/rho0 - 1| allowed
+  double max_kinetic_energy = 1.0;      ///< KE guard (reduce dt): KE/E_ref allowed
+  double kinetic_energy_growth = 10.0;  ///< KE guard (reduce dt): growth allowed between guard checks
+  double kinetic_energy_growth_floor = 1e-3;  ///< KE/E_ref below which growth is not judged
+  std::size_t max_dt_reductions = 4;    ///< dt halvings allowed before the KE guard stops the run
   std::function<void(const RelaxationProgress&)> observer;  ///< called at every check
 };
 
@@ -69,6 +107,12 @@ struct RelaxationReport {
   double area_drift = 0.0;
   double kinetic_energy = 0.0;  ///< KE / E_ref
   std::size_t kinetic_damping_resets = 0;  ///< velocity resets by kinetic damping
+  std::size_t guard_checks = 0;  ///< guard checks made
+  std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
+  double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
+  double peak_kinetic_energy = 0.0;    ///< largest KE/E_ref at a guard check
+  double peak_kinetic_energy_growth = 0.0;  ///< largest KE growth between guard checks above the floor
+  double peak_density_error = 0.0;     ///< largest max |rho/rho0 - 1| at a guard check
   TimeStepLimits limits{};    ///< stable-step limits at the end
 };
 
@@ -84,6 +128,146 @@ inline void validate(const RelaxationSettings& s) {
   detail::require_in_half_open("dt_factor", s.dt_factor, 0.0, 10.0);
   if (s.dt_update_interval == 0) throw ParameterError("dt_update_interval", 0, "[1, inf)");
   detail::require_non_negative("fixed_dt [s]", s.fixed_dt);
+  if (s.guard_interval > 0) {
+    detail::require_positive("max_density_error", s.max_density_error);
+    detail::require_positive("max_kinetic_energy (KE/E_ref)", s.max_kinetic_energy);
+    if (!(s.kinetic_energy_growth > 1.0) || !std::isfinite(s.kinetic_energy_growth))
+      throw ParameterError("kinetic_energy_growth", s.kinetic_energy_growth, "(1, inf)");
+    detail::require_positive("kinetic_energy_growth_floor (KE/E_ref)", s.kinetic_energy_growth_floor);
+    if (s.max_dt_reductions > 30)
+      throw ParameterError("max_dt_reductions", static_cast<double>(s.max_dt_reductions), "[0, 30]");
+  }
+}
+
+/// A type with cells() (a Tissue); a single cell is guarded as itself.
+template <class T>
+concept HasCells = requires(const T& t) { t.cells(); };
+
+/// Calls f(index, cell) for every cell of `system` (the system itself when it is one cell).
+template <class CellT, class F>
+void for_each_guarded_cell(const CellT& system, F&& f) {
+  if constexpr (HasCells<CellT>) {
+    std::size_t i = 0;
+    for (const auto& c : system.cells()) f(i++, c);
+  } else {
+    f(std::size_t{0}, system);
+  }
+}
+
+/// "cell 3 " in a tissue, nothing for a single cell.
+template <class CellT>
+[[nodiscard]] std::string guard_cell_name(std::size_t index) {
+  if constexpr (HasCells<CellT>) return "cell " + std::to_string(index) + " ";
+  else return {};
+}
+
+/// The guard's InstabilityError: step, where, quantity, value, bound.
+[[noreturn]] inline void throw_guard(std::size_t step, double dt, const std::string& where,
+                                     const std::string& quantity, double value,
+                                     const std::string& bound, const std::string& advice) {
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "turgor: guard stopped the relaxation at step " << step << " (dt = " << dt
+      << " s): " << where << quantity << " = " << value << " (allowed: " << bound << "); "
+      << advice;
+  throw InstabilityError(msg.str());
+}
+
+/// Non-finite guard: throws naming the first non-finite particle quantity of any cell.
+template <class CellT>
+void guard_finite(const CellT& system, std::size_t step, double dt) {
+  const auto bad = [](const Vec2& v) { return !std::isfinite(v.x()) || !std::isfinite(v.y()); };
+  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
+    const auto where = [&](const char* kind, std::size_t i) {
+      return guard_cell_name<CellT>(ci) + kind + " particle " + std::to_string(i) + " ";
+    };
+    const auto& w = c.wall();
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (bad(w.position[k]))
+        throw_guard(step, dt, where("wall", k), "position x", w.position[k].x(), "finite", "the state is lost");
+      if (bad(w.velocity[k]))
+        throw_guard(step, dt, where("wall", k), "speed", w.velocity[k].norm(), "finite", "the state is lost");
+    }
+    const auto& f = c.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (bad(f.position[i]))
+        throw_guard(step, dt, where("fluid", i), "position x", f.position[i].x(), "finite", "the state is lost");
+      if (bad(f.velocity[i]))
+        throw_guard(step, dt, where("fluid", i), "speed", f.velocity[i].norm(), "finite", "the state is lost");
+      if (!std::isfinite(f.density[i]))
+        throw_guard(step, dt, where("fluid", i), "density [kg/m^3]", f.density[i], "finite", "the state is lost");
+      if (!std::isfinite(f.mass[i]))
+        throw_guard(step, dt, where("fluid", i), "mass [kg]", f.mass[i], "finite", "the state is lost");
+    }
+  });
+}
+
+/// An InstabilityError raised inside a step (the cell's own non-finite check, a neighbour
+/// search refusing a NaN position) rethrown with the relaxation step and dt, and with the first
+/// non-finite particle quantity named where there is one.
+template <class CellT>
+[[noreturn]] void rethrow_with_step(const CellT& system, std::size_t step, double dt,
+                                    const InstabilityError& e) {
+  try {
+    guard_finite(system, step, dt);
+  } catch (const InstabilityError& named) {
+    throw InstabilityError(std::string(named.what()) + " [raised in the step as: " + e.what() + "]");
+  }
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "turgor: relaxation failed at step " << step << " (dt = " << dt << " s): " << e.what();
+  throw InstabilityError(msg.str());
+}
+
+/// Density guard: throws naming the particle with the largest |rho/rho0 - 1| above `bound`;
+/// returns the largest error of any cell.
+template <class CellT>
+double guard_density(const CellT& system, std::size_t step, double dt, double bound) {
+  double largest = 0.0;
+  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
+    const double rho0 = c.equation_of_state().reference_density();
+    const auto& f = c.fluid();
+    double worst = 0.0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double e = std::abs(f.density[i] / rho0 - 1.0);
+      if (e > worst) {
+        worst = e;
+        at = i;
+      }
+    }
+    if (worst > bound) {
+      std::ostringstream range;
+      range << "[0, " << bound << "], max_density_error";
+      throw_guard(step, dt, guard_cell_name<CellT>(ci) + "fluid particle " + std::to_string(at) + " ",
+                  "density error |rho/rho0 - 1|", worst, range.str(),
+                  "the fluid is compressed past the weakly compressible range: check K, the wall "
+                  "stiffness and the state");
+    }
+    largest = std::max(largest, worst);
+  });
+  return largest;
+}
+
+/// Escape guard: throws naming the first fluid particle outside its own wall polygon.
+template <class CellT>
+void guard_escape(const CellT& system, std::size_t step, double dt) {
+  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
+    const std::span<const Vec2> poly(c.wall().position);
+    const auto& f = c.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (!geometry::contains(poly, f.position[i])) {
+        std::ostringstream q;
+        q.precision(6);
+        q << "at (" << f.position[i].x() << ", " << f.position[i].y()
+          << ") m is outside its wall polygon; escaped fluid particles in the cell";
+        throw_guard(step, dt, guard_cell_name<CellT>(ci) + "fluid particle " + std::to_string(i) + " ",
+                    q.str(), static_cast<double>(c.escaped_fluid_count()), "0",
+                    "a fluid particle left its wall polygon: reduce dt_factor or strengthen the "
+                    "fluid-wall contact");
+      }
+    }
+  });
 }
 }  // namespace detail
 
@@ -107,18 +291,59 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   areas.push_back(std::abs(cell.polygon_area()));
   double ke_last_sample = 0.0;  // kinetic damping: KE at the previous sample [J]
   double ke_peak = 0.0;         // largest sample since the previous check [J]
+  double ke_guard_last = 0.0;   // KE/E_ref at the previous guard check
   for (std::size_t n = 1; n <= s.max_steps; ++n) {
     if (stop.stop_requested()) {
       r.stopped = true;
       break;
     }
     if (s.fixed_dt <= 0.0 && n % s.dt_update_interval == 0) {
-      dt = s.dt_factor * cell.time_step_limits().stable();
+      dt = r.dt_scale * s.dt_factor * cell.time_step_limits().stable();
       r.min_dt = std::min(r.min_dt, dt);
     }
-    cell.step(dt);
+    try {
+      cell.step(dt);
+    } catch (const InstabilityError& e) {
+      detail::rethrow_with_step(cell, n, dt, e);
+    }
     r.time += dt;
     r.steps = n;
+    if (s.guard_interval > 0 && n % s.guard_interval == 0) {
+      ++r.guard_checks;
+      detail::guard_finite(cell, n, dt);
+      const double ke_g = cell.kinetic_energy() / e_ref;
+      const bool judged = ke_g > s.kinetic_energy_growth_floor && ke_guard_last > 0.0;
+      const double growth = judged ? ke_g / ke_guard_last : 0.0;
+      const bool too_high = ke_g > s.max_kinetic_energy;
+      const bool growing = growth > s.kinetic_energy_growth;
+      r.peak_kinetic_energy = std::max(r.peak_kinetic_energy, ke_g);
+      r.peak_kinetic_energy_growth = std::max(r.peak_kinetic_energy_growth, growth);
+      ke_guard_last = ke_g;
+      if (too_high || growing) {
+        std::ostringstream bound;
+        bound << "KE/E_ref <= " << s.max_kinetic_energy << " (max_kinetic_energy) and growth <= "
+              << s.kinetic_energy_growth << " per " << s.guard_interval << " steps above "
+              << s.kinetic_energy_growth_floor;
+        if (r.dt_reductions >= s.max_dt_reductions)
+          detail::throw_guard(n, dt, "", too_high ? "kinetic energy KE/E_ref" : "kinetic energy growth, KE/E_ref",
+                              ke_g, bound.str(),
+                              "runaway kinetic energy after " + std::to_string(r.dt_reductions) +
+                                  " dt halvings (max_dt_reductions): check the parameters");
+        // Reduce dt: halve it, and remove the energy of the growing mode.
+        ++r.dt_reductions;
+        r.dt_scale *= 0.5;
+        dt *= 0.5;
+        r.min_dt = std::min(r.min_dt, dt);
+        cell.stop_motion();
+        ke_guard_last = 0.0;
+        ke_last_sample = 0.0;
+        ke_peak = 0.0;
+      } else {
+        r.peak_density_error =
+            std::max(r.peak_density_error, detail::guard_density(cell, n, dt, s.max_density_error));
+      }
+    }
+    if (s.escape_interval > 0 && n % s.escape_interval == 0) detail::guard_escape(cell, n, dt);
     if (s.kinetic_damping_interval > 0 && n % s.kinetic_damping_interval == 0) {
       const double e = cell.kinetic_energy();
       ke_peak = std::max(ke_peak, e);
