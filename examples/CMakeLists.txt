@@ -32,3 +32,9 @@ if(TURGOR_BUILD_TESTS)
       ${CMAKE_CURRENT_BINARY_DIR}/resume_scratch)
   set_tests_properties(study_interrupt_resume PROPERTIES LABELS "physics" TIMEOUT 600)
 endif()
+
+# The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs
+# them coarse).
+add_executable(extremes extremes/main.cpp)
+target_link_libraries(extremes PRIVATE turgor::turgor CLI11::CLI11)
+turgor_set_warnings(extremes)

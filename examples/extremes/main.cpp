@@ -1,0 +1,80 @@
+// extremes: every extreme case of docs/extremes.md at full (paper) resolution.
+//
+// Each case changes one thing against the fresh apple cell and ends in one documented way:
+// equilibrium, an InstabilityError naming step, particle, quantity and value, a
+// ConvergenceError at the step cap, or a ParameterError refusing the input. The program
+// prints a table and writes DIR/extremes.csv (all-or-nothing). tests/cell/extremes_physics.cpp
+// runs the same cases (examples/extremes/cases.hpp) at coarse resolution with step caps.
+//
+//   extremes [--wall-particles 96] [--max-steps 400000] [--tissue 20x20]
+//            [--tissue-max-steps 2000] [--only SUBSTRING] [--out DIR]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <turgor/io/csv.hpp>
+
+#include "cases.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"The extreme cases of docs/extremes.md: which of the documented outcomes each has"};
+  extremes::Resolution res;
+  std::string out = "extremes_out";
+  std::string only;
+  int tissue_rows = res.tissue_rows, tissue_columns = res.tissue_columns;
+  app.add_option("--wall-particles", res.wall_particles, "wall particles per cell (>= 12)")
+      ->check(CLI::Range(12, 100000))
+      ->capture_default_str();
+  app.add_option("--max-steps", res.max_steps, "step cap per relaxation")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  app.add_option("--tissue-rows", tissue_rows, "rows of the large tissue")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--tissue-columns", tissue_columns, "columns of the large tissue")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--tissue-max-steps", res.tissue_max_steps, "step cap of the large tissue")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  app.add_option("--only", only, "run only the cases whose name contains this text");
+  app.add_option("--out", out, "output directory")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  res.tissue_rows = tissue_rows;
+  res.tissue_columns = tissue_columns;
+
+  turgor::io::CsvTable table({"case", "change", "outcome", "steps", "last_relaxation_steps",
+                              "A_over_hexagon", "A_over_fresh", "density_error", "escaped_fluid",
+                              "finite", "dt_reductions", "dt_ns", "dt_limit", "seconds",
+                              "message"});
+  std::printf("%-32s %-17s %9s %8s %8s %8s %4s %7s  %s\n", "case", "outcome", "steps", "A/A_hex",
+              "A/A_fr", "rho_err", "dtR", "sec", "error");
+  bool violation = false;
+  try {
+    std::filesystem::create_directories(out);
+    for (const extremes::Case& c : extremes::cases()) {
+      if (!only.empty() && c.name.find(only) == std::string::npos) continue;
+      std::fprintf(stderr, "extremes: %s (%s)...\n", c.name.c_str(), c.change.c_str());
+      const extremes::Result r = c.run(res);
+      violation = violation || r.outcome == extremes::Outcome::violation;
+      const auto opt = [](double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; };
+      table.add_row({r.name, c.change, std::string(extremes::name(r.outcome)), r.steps,
+                     r.relaxation_steps, opt(r.area_over_hexagon), opt(r.area_over_fresh),
+                     opt(r.density_error), r.escaped, r.finite, r.dt_reductions,
+                     opt(r.dt * 1e9), r.limiting, r.seconds, r.message});
+      std::printf("%-32s %-17s %9zu %8.4f %8.4f %8.2e %4zu %7.1f  %s\n", r.name.c_str(),
+                  std::string(extremes::name(r.outcome)).c_str(), r.steps, r.area_over_hexagon,
+                  r.area_over_fresh, r.density_error, r.dt_reductions, r.seconds,
+                  r.message.c_str());
+      std::fflush(stdout);
+      table.write(std::filesystem::path(out) / "extremes.csv");  // after every case
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "extremes: error: %s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "extremes: wrote %s\n", (std::filesystem::path(out) / "extremes.csv").c_str());
+  return violation ? 3 : 0;
+}

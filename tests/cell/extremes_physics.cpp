@@ -1,0 +1,157 @@
+// The extreme cases of docs/extremes.md at coarse resolution (24 wall particles) with step
+// caps: each must end in the outcome the table documents, and an equilibrium must have no
+// NaN and no fluid particle outside its wall. The cases themselves are shared with the
+// `extremes` example (examples/extremes/cases.hpp), which runs them at the paper's resolution.
+#include <doctest/doctest.h>
+
+#include "../support/approx.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "../../examples/extremes/cases.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace {
+
+using extremes::Outcome;
+
+extremes::Result run(const std::string& name, std::size_t max_steps, int wall_particles = 24) {
+  extremes::Resolution res;
+  res.wall_particles = wall_particles;
+  res.max_steps = max_steps;
+  res.tissue_rows = 20;
+  res.tissue_columns = 20;
+  res.tissue_max_steps = 20;
+  for (const extremes::Case& c : extremes::cases()) {
+    if (c.name != name) continue;
+    extremes::Result r = c.run(res);
+    MESSAGE(name << ": " << extremes::name(r.outcome) << " after " << r.steps << " steps, A/A_hex "
+                 << r.area_over_hexagon << ", A/A_fresh " << r.area_over_fresh << ", density error "
+                 << r.density_error << ", dt reductions " << r.dt_reductions << ", " << r.seconds
+                 << " s" << (r.message.empty() ? "" : ": " + r.message));
+    return r;
+  }
+  FAIL("no case named " << name);
+  return {};
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+void check_equilibrium(const extremes::Result& r) {
+  CHECK(r.outcome == Outcome::equilibrium);
+  CHECK(r.finite);
+  CHECK(r.escaped == 0);
+  CHECK(std::isfinite(r.area_over_hexagon));
+  CHECK(r.density_error < 0.05);
+}
+
+/// A ConvergenceError at the cap leaves a finite state with every fluid particle inside.
+void check_capped(const extremes::Result& r, std::size_t cap) {
+  CHECK(r.outcome == Outcome::convergence);
+  CHECK(contains(r.message, "max_steps = " + std::to_string(cap)));
+  CHECK(contains(r.message, "area drift"));
+  CHECK(r.finite);
+  CHECK(r.escaped == 0);
+}
+
+double reference_area() {
+  static const double a = run("reference", 200000).area_over_hexagon;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("reference: the fresh apple cell relaxes at the stable dt") {
+  const auto r = run("reference", 200000);
+  check_equilibrium(r);
+  CHECK(r.dt_reductions == 0);
+}
+
+TEST_CASE("X/X0 = 0.05, fixed mass: the escape guard stops the run naming the particle") {
+  const auto r = run("X/X0 = 0.05 fixed_mass", 200000);
+  CHECK(r.outcome == Outcome::instability);
+  CHECK(contains(r.message, "at step"));
+  CHECK(contains(r.message, "fluid particle"));
+  CHECK(contains(r.message, "outside its wall polygon"));
+}
+
+TEST_CASE("X/X0 = 0.05, osmotic: a round equilibrium") {
+  const auto r = run("X/X0 = 0.05 osmotic", 200000);
+  check_equilibrium(r);
+  CHECK(r.area_over_fresh < 0.5);
+  CHECK(r.area_over_fresh > 0.2);
+}
+
+TEST_CASE("zero turgor: P_T0 = 0 is refused; a state with P_T = Pi = 0 deflates toward the rest wall") {
+  const auto refused = run("zero turgor, fresh P_T0 = 0", 1000);
+  CHECK(refused.outcome == Outcome::refused);
+  CHECK(contains(refused.message, "turgor P_T0"));
+  CHECK(contains(refused.message, "(0, inf)"));
+  const auto r = run("zero turgor state", 100000);
+  check_capped(r, 100000);
+  CHECK(r.area_over_fresh < 1.0);         // it shrinks from the fresh state ...
+  CHECK(r.area_over_hexagon > 1.0);       // ... toward the unstretched wall, slowly (osmosis)
+}
+
+TEST_CASE("K x 100: the kinetic-energy guard halves dt once, then the cell relaxes") {
+  const auto r = run("K x 100", 200000);
+  check_equilibrium(r);
+  CHECK(r.dt_reductions >= 1);
+  CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.02));
+}
+
+TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates past 20 A_hex and hits its cap") {
+  const auto stiff = run("G x 100", 200000);
+  check_equilibrium(stiff);
+  CHECK(stiff.area_over_hexagon < reference_area());
+  const auto soft = run("G x 0.01", 60000);
+  check_capped(soft, 60000);
+  CHECK(soft.area_over_hexagon > 10.0);
+}
+
+TEST_CASE("cells of 20 um and 500 um are the same scene at another size") {
+  for (const char* name : {"D = 20 um", "D = 500 um"}) {
+    const auto r = run(name, 200000);
+    check_equilibrium(r);
+    CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.01));
+  }
+}
+
+TEST_CASE("viscosity x 1000: the viscous limit sets dt and the run reaches its cap") {
+  const auto r = run("mu x 1000", 100000);
+  check_capped(r, 100000);
+  CHECK(r.limiting == "viscous");
+}
+
+TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x is rescued by one halving; 3 x stops") {
+  const auto at = run("dt = 1.5 x limit", 200000);
+  check_equilibrium(at);
+  CHECK(at.dt_reductions == 0);
+  const auto rescued = run("dt = 2 x limit", 200000);
+  check_equilibrium(rescued);
+  CHECK(rescued.dt_reductions == 1);
+  CHECK(rescued.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.01));
+  const auto lost = run("dt = 3 x limit", 200000);
+  CHECK(lost.outcome == Outcome::instability);
+  CHECK(contains(lost.message, "at step"));
+  CHECK(contains(lost.message, "particle"));
+  CHECK(contains(lost.message, "= "));
+}
+
+TEST_CASE("tissues: 1 cell relaxes like the cell; 400 cells step without NaN to their cap") {
+#if defined(_OPENMP)
+  omp_set_num_threads(1);  // one cell per thread team costs more than it saves on a busy machine
+#endif
+  const auto one = run("tissue of 1 cell", 200000);
+  check_equilibrium(one);
+  CHECK(one.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(1e-3));
+  const auto many = run("tissue of rows x columns cells", 200000);
+  check_capped(many, 20);
+  CHECK(many.steps == 20);
+}
