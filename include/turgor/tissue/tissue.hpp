@@ -162,15 +162,18 @@ class BasicTissue {
     }
     // Dashpots: a corner particle carries two wall dashpots and up to two pectin dashpots;
     // m / (2 sum gamma) keeps the cell's safety factor (m_w / (4 gamma) for two).
+    // Without bonds (a 1-cell tissue) neither the pectin spring nor its dashpot acts, and
+    // neither may limit dt: the 1-cell tissue then steps exactly like a single cell.
     double gamma_p = 0.0;
-    for (const CellType& c : cells_) gamma_p = std::max(gamma_p, pectin_damping(c, c));
+    if (!bonds_.empty())
+      for (const CellType& c : cells_) gamma_p = std::max(gamma_p, pectin_damping(c, c));
     if (gamma_p > 0.0) {
       for (const CellType& c : cells_)
         t.dashpot = std::min(t.dashpot, c.wall().mass / (2.0 * (2.0 * c.damping() + 2.0 * gamma_p)));
     }
-    if (pectin_stiffness_ > 0.0)
+    if (pectin_stiffness_ > 0.0 && !bonds_.empty())
       t.wall_spring = std::min(t.wall_spring, TimeStepLimits::spring_factor * std::sqrt(m_min / (pectin_stiffness_ + reference_wall_stiffness())));
-    if (contact_strength_ > 0.0) {
+    if (contact_strength_ > 0.0 && cells_.size() > 1) {
       const double min_scale = *std::min_element(scale_.begin(), scale_.end());
       const LennardJonesRepulsion lj(contact_strength_, tissue_.pectin_thickness * min_scale);
       t.contact = std::min(t.contact, TimeStepLimits::spring_factor * std::sqrt(m_min / lj.stiffness(0.9)));
@@ -190,7 +193,10 @@ class BasicTissue {
   /// Prepares every cell for the boundary state X/X0 = x under `profile` (each cell dries the
   /// fraction of its layer) with drying method `method`. Each cell's particles move affinely
   /// about its own centroid (cell/drying.hpp); where that rescales, the cell centres also move
-  /// toward the tissue centroid by the mean factor so neighbouring walls stay close.
+  /// toward the tissue centroid by the largest factor, so that no two rescaled cells overlap
+  /// (centre distance s_max p >= (s_i + s_j) p / 2) and the pectin springs close the gaps.
+  /// With the mean factor instead, case-hardened fixed-mass states started with the moister
+  /// interior cells overlapping their neighbours, and two coarse runs blew up.
   template <DryingMethod M>
   void prepare_dried_state(double x, const CaseHardeningProfile& profile, const M& method) {
     const std::vector<double> xs = cell_moistures(profile, layout_.layer, x);
@@ -201,17 +207,16 @@ class BasicTissue {
       tissue_centre += before[i];
     }
     tissue_centre /= static_cast<double>(cells_.size());
-    double mean_scale = 0.0;
+    double max_scale = 0.0;
     std::vector<double> scale(cells_.size());
     for (std::size_t i = 0; i < cells_.size(); ++i) {
       const double a0 = std::abs(cells_[i].polygon_area());
       turgor::prepare_dried_state(cells_[i], xs[i], method);
       scale[i] = std::sqrt(std::abs(cells_[i].polygon_area()) / a0);
-      mean_scale += scale[i];
+      max_scale = std::max(max_scale, scale[i]);
     }
-    mean_scale /= static_cast<double>(cells_.size());
     for (std::size_t i = 0; i < cells_.size(); ++i) {
-      const Vec2 shift = (tissue_centre + mean_scale * (before[i] - tissue_centre)) - before[i];
+      const Vec2 shift = (tissue_centre + max_scale * (before[i] - tissue_centre)) - before[i];
       if (shift.squaredNorm() > 0.0) cells_[i].translate(shift);
     }
     boundary_x_ = x;
