@@ -90,7 +90,12 @@ struct RelaxationSettings {
   std::size_t guard_interval = 10;      ///< steps between NaN, kinetic-energy and density checks; 0 = off
   std::size_t escape_interval = 100;    ///< steps between escape checks (O(n_f n_w)); 0 = off
   double max_density_error = 0.3;       ///< density guard (stop): max |rho/rho0 - 1| allowed
-  double max_kinetic_energy = 1.0;      ///< KE guard (reduce dt): KE/E_ref allowed
+  /// KE guard (reduce dt): KE/E_ref allowed. A backstop for what the growth test misses:
+  /// 100 E_ref is the fluid moving at about the sound speed (KE/E_ref ~ 7K/(2 P_T0) = 52 for
+  /// apple). It was 1: a 7-cell tissue taken from fresh straight to X/X0 = 0.3 peaks at
+  /// KE/E_ref = 1.0003 in its legitimate first transient; the guard fired four times, cut dt
+  /// 16-fold and then stopped the run (tests/tissue/tissue_physics.cpp).
+  double max_kinetic_energy = 100.0;
   double kinetic_energy_growth = 10.0;  ///< KE guard (reduce dt): growth allowed between guard checks
   double kinetic_energy_growth_floor = 1e-3;  ///< KE/E_ref below which growth is not judged
   std::size_t max_dt_reductions = 4;    ///< dt halvings allowed before the KE guard stops the run
