@@ -14,9 +14,10 @@
 /// particle field (positions, velocities, accelerations, densities and their rates, masses and
 /// their rates, pressures), the wall particle mass and damping, height, smoothing length,
 /// time and step count; for a tissue also its parameters, its layout, the per-cell fresh areas
-/// and length scales and the boundary moisture. Derived constants (DerivedNumerics, the force
-/// laws) and the pectin bonds are rebuilt from those, exactly as the constructor builds them,
-/// so a loaded object continues bit for bit like the one that was saved (same build;
+/// and length scales, the boundary moisture and the pectin bonds. Derived constants
+/// (DerivedNumerics, the force laws) are rebuilt from the parameters, exactly as the
+/// constructor builds them, and the bonds the layout gives must equal the stored ones, so a
+/// loaded object continues bit for bit like the one that was saved (same build;
 /// tests/io/checkpoint.cpp).
 #include <array>
 #include <bit>

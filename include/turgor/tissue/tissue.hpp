@@ -225,8 +225,8 @@ class BasicTissue {
 
   // ---- checkpoint (io/checkpoint.hpp) ----------------------------------------------------
   [[nodiscard]] static constexpr const char* checkpoint_kind() noexcept { return "tissue"; }
-  /// Passes the tissue's parameters, layout and every cell to `ar` (writing only; reading
-  /// goes through from_checkpoint).
+  /// Passes the tissue's parameters, layout, every cell and the pectin bonds to `ar` (writing
+  /// only; reading goes through from_checkpoint).
   template <class Archive>
   void visit_checkpoint(Archive& ar) {
     static_assert(!Archive::loading, "load a tissue with from_checkpoint");
@@ -340,6 +340,30 @@ class BasicTissue {
     ar("tissue.scale", scale_);
     ar("tissue.boundary_x", boundary_x_);
     ar("tissue.steps", steps_);
+    // The bonds are rebuilt from the layout by the constructor; the saved ones are compared
+    // with them, so a file whose bonds differ (another pairing rule, a corrupted layout) is
+    // refused instead of silently re-bonded.
+    std::vector<int> ca, pa, cb, pb;
+    std::vector<double> rest;
+    for (const PectinBond& b : bonds_) {
+      ca.push_back(b.cell_a);
+      pa.push_back(b.particle_a);
+      cb.push_back(b.cell_b);
+      pb.push_back(b.particle_b);
+      rest.push_back(b.rest_length);
+    }
+    const std::vector<int> ca0 = ca, pa0 = pa, cb0 = cb, pb0 = pb;
+    const std::vector<double> rest0 = rest;
+    ar("bonds.cell_a", ca);
+    ar("bonds.particle_a", pa);
+    ar("bonds.cell_b", cb);
+    ar("bonds.particle_b", pb);
+    ar("bonds.rest_length", rest);
+    if constexpr (Archive::loading) {
+      if (ca != ca0 || pa != pa0 || cb != cb0 || pb != pb0 || rest != rest0)
+        ar.fail("its " + std::to_string(ca.size()) + " pectin bonds differ from the " +
+                std::to_string(ca0.size()) + " its layout gives");
+    }
   }
 
   CellParameters params_;
