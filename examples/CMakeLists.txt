@@ -30,7 +30,8 @@ if(TURGOR_BUILD_TESTS)
   add_test(NAME study_interrupt_resume
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/study/resume.sh $<TARGET_FILE:case_hardening_study>
       ${CMAKE_CURRENT_BINARY_DIR}/resume_scratch)
-  set_tests_properties(study_interrupt_resume PROPERTIES LABELS "physics" TIMEOUT 600)
+  set_tests_properties(study_interrupt_resume PROPERTIES LABELS "physics" TIMEOUT 600
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endif()
 
 # The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs

@@ -27,6 +27,10 @@ foreach(src IN LISTS TURGOR_TEST_SOURCES)
   endif()
   turgor_set_warnings(${exe})
   add_test(NAME ${name} COMMAND ${exe})
+  # ctest runs tests side by side (-j nproc). Two tests that each spin up an OpenMP team on a
+  # 2-core machine oversubscribe it, and spinning threads then slowed a tissue test from 19 s
+  # to minutes. Tests that compare thread counts set them explicitly (omp_set_num_threads).
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   if(name MATCHES "_physics$")
     set_tests_properties(${name} PROPERTIES LABELS "physics")
   else()
