@@ -38,8 +38,8 @@ struct Options {
   std::string resolution = "paper";
   std::vector<std::string> materials{"apple", "potato", "carrot", "grape"};
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
-  // The tissue default is the osmotic reading: fixed-mass tissue states can blow up (walls of
-  // cells rescaled by different factors collide; docs/decisions.md), osmotic ones did not.
+  // The tissue default is the osmotic reading, the one with clean physics (no voids, no
+  // squeezed fluid); fixed mass, which wrinkles, also runs in a tissue (docs/decisions.md).
   std::string method = "osmotic";
   std::size_t max_steps = 400000;
   /// Steps between kinetic-damping samples in the dried states (0 = off; relaxation.hpp).
