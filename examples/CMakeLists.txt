@@ -37,5 +37,5 @@ endif()
 # The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs
 # them coarse).
 add_executable(extremes extremes/main.cpp)
-target_link_libraries(extremes PRIVATE turgor::turgor CLI11::CLI11)
+target_link_libraries(extremes PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
 turgor_set_warnings(extremes)

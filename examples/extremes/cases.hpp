@@ -47,6 +47,10 @@ struct Resolution {
   int tissue_rows = 20;                ///< the large tissue is rows x columns cells
   int tissue_columns = 20;
   std::size_t tissue_max_steps = 2000; ///< the large tissue's cap (a ConvergenceError by design)
+  /// The material every case changes one thing of, at n wall particles: the apple preset
+  /// unless a scene file says otherwise (extremes --scene). The two size cases keep apple's
+  /// own derivation.
+  std::function<turgor::CellParameters(int)> base = [](int n) { return turgor::materials::apple(n); };
 };
 
 struct Result {
@@ -167,11 +171,11 @@ inline void note(Result& r, const turgor::RelaxationReport& rep) {
 
 /// The fresh relaxation of one cell with parameters p.
 inline Case fresh_case(std::string name, std::string change,
-                       std::function<turgor::CellParameters(int)> params, double dt_factor = 1.0,
+                       std::function<turgor::CellParameters(const Resolution&)> params, double dt_factor = 1.0,
                        std::size_t guard_interval = turgor::RelaxationSettings{}.guard_interval) {
   return {name, std::move(change), [=](const Resolution& res) {
             return classify(name, [&](Result& r) {
-              turgor::Cell cell(params(res.wall_particles));
+              turgor::Cell cell(params(res));
               const Watch watch(r, cell);
               turgor::RelaxationSettings s = settings(res.max_steps, dt_factor);
               s.guard_interval = guard_interval;
@@ -185,7 +189,7 @@ template <class Method>
 Case drying_case(std::string name, std::string change, std::vector<double> states, Method method) {
   return {name, std::move(change), [=](const Resolution& res) {
             return classify(name, [&](Result& r) {
-              turgor::Cell cell(turgor::materials::apple(res.wall_particles));
+              turgor::Cell cell(res.base(res.wall_particles));
               double fresh_area = 0.0;
               const Watch watch(r, cell, &fresh_area);
               (void)turgor::relax(cell, settings(res.max_steps));
@@ -201,11 +205,11 @@ Case drying_case(std::string name, std::string change, std::vector<double> state
 
 }  // namespace detail
 
-/// Apple parameters at n wall particles with one change.
+/// The base material (Resolution::base, apple by default) with one change.
 template <class F>
-std::function<turgor::CellParameters(int)> apple_with(F change) {
-  return [change](int n) {
-    turgor::CellParameters p = turgor::materials::apple(n);
+std::function<turgor::CellParameters(const Resolution&)> base_with(F change) {
+  return [change](const Resolution& res) {
+    turgor::CellParameters p = res.base(res.wall_particles);
     change(p);
     return p;
   };
@@ -226,17 +230,17 @@ inline std::vector<Case> cases() {
   using turgor::CellParameters;
   std::vector<Case> c;
   c.push_back(detail::fresh_case("reference", "fresh apple cell, dt = 1.0 x stable limit",
-                                 apple_with([](CellParameters&) {})));
+                                 base_with([](CellParameters&) {})));
   c.push_back(detail::drying_case("X/X0 = 0.05 fixed_mass", "dried 0.6, 0.3, 0.1, 0.05 (fixed mass)",
                                   {0.6, 0.3, 0.1, 0.05}, turgor::FixedMassDrying{}));
   c.push_back(detail::drying_case("X/X0 = 0.05 osmotic", "dried 0.6, 0.3, 0.1, 0.05 (osmotic)",
                                   {0.6, 0.3, 0.1, 0.05}, turgor::OsmoticDrying{}));
   c.push_back(detail::fresh_case("zero turgor, fresh P_T0 = 0", "CellParameters::turgor = 0",
-                                 apple_with([](CellParameters& p) { p.turgor = 0.0; p.osmotic_potential = 0.0; })));
+                                 base_with([](CellParameters& p) { p.turgor = 0.0; p.osmotic_potential = 0.0; })));
   c.push_back({"zero turgor state", "relaxed fresh cell, then P_T = 0 and Pi = 0 (L_p kept)",
                [](const Resolution& res) {
                  return detail::classify("zero turgor state", [&](Result& r) {
-                   turgor::Cell cell(turgor::materials::apple(res.wall_particles));
+                   turgor::Cell cell(res.base(res.wall_particles));
                    double fresh_area = 0.0;
                    const detail::Watch watch(r, cell, &fresh_area);
                    (void)turgor::relax(cell, detail::settings(res.max_steps));
@@ -250,29 +254,29 @@ inline std::vector<Case> cases() {
                  });
                }});
   c.push_back(detail::fresh_case("K x 100", "compression_modulus 3 MPa -> 300 MPa",
-                                 apple_with([](CellParameters& p) { p.compression_modulus *= 100.0; })));
+                                 base_with([](CellParameters& p) { p.compression_modulus *= 100.0; })));
   c.push_back(detail::fresh_case("G x 100", "shear_modulus 22.3 MPa -> 2.23 GPa",
-                                 apple_with([](CellParameters& p) { p.shear_modulus *= 100.0; })));
+                                 base_with([](CellParameters& p) { p.shear_modulus *= 100.0; })));
   c.push_back(detail::fresh_case("G x 0.01", "shear_modulus 22.3 MPa -> 223 kPa",
-                                 apple_with([](CellParameters& p) { p.shear_modulus *= 0.01; })));
+                                 base_with([](CellParameters& p) { p.shear_modulus *= 0.01; })));
   c.push_back(detail::fresh_case("D = 20 um", "cell of 20 um (apple's derivation)",
-                                 [](int n) { return sized_apple(n, 20.0e-6); }));
+                                 [](const Resolution& res) { return sized_apple(res.wall_particles, 20.0e-6); }));
   c.push_back(detail::fresh_case("D = 500 um", "cell of 500 um (apple's derivation)",
-                                 [](int n) { return sized_apple(n, 500.0e-6); }));
+                                 [](const Resolution& res) { return sized_apple(res.wall_particles, 500.0e-6); }));
   c.push_back(detail::fresh_case("mu x 1000", "viscosity 0.05 -> 50 Pa s",
-                                 apple_with([](CellParameters& p) { p.viscosity *= 1000.0; })));
+                                 base_with([](CellParameters& p) { p.viscosity *= 1000.0; })));
   c.push_back(detail::fresh_case("dt = 1.5 x limit", "dt_factor 1.5",
-                                 apple_with([](CellParameters&) {}), 1.5));
+                                 base_with([](CellParameters&) {}), 1.5));
   c.push_back(detail::fresh_case("dt = 1.5 x limit, no guards", "dt_factor 1.5, guard_interval 0",
-                                 apple_with([](CellParameters&) {}), 1.5, 0));
+                                 base_with([](CellParameters&) {}), 1.5, 0));
   c.push_back(detail::fresh_case("dt = 2 x limit", "dt_factor 2: past the dashpot's explicit limit",
-                                 apple_with([](CellParameters&) {}), 2.0));
+                                 base_with([](CellParameters&) {}), 2.0));
   c.push_back(detail::fresh_case("dt = 3 x limit", "dt_factor 3",
-                                 apple_with([](CellParameters&) {}), 3.0));
+                                 base_with([](CellParameters&) {}), 3.0));
   c.push_back({"tissue of 1 cell", "Tissue of block_layout(1, 1): must relax like the cell",
                [](const Resolution& res) {
                  return detail::classify("tissue of 1 cell", [&](Result& r) {
-                   const turgor::CellParameters p = turgor::materials::apple(res.wall_particles);
+                   const turgor::CellParameters p = res.base(res.wall_particles);
                    const turgor::TissueParameters tp{};
                    turgor::Tissue t(p, turgor::block_layout(1, 1, turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)), tp);
                    const detail::Watch watch(r, t);
@@ -283,7 +287,7 @@ inline std::vector<Case> cases() {
                [](const Resolution& res) {
                  const std::string nm = "tissue of " + std::to_string(res.tissue_rows * res.tissue_columns) + " cells";
                  return detail::classify(nm, [&](Result& r) {
-                   const turgor::CellParameters p = turgor::materials::apple(res.wall_particles);
+                   const turgor::CellParameters p = res.base(res.wall_particles);
                    const turgor::TissueParameters tp{};
                    turgor::Tissue t(p, turgor::block_layout(res.tissue_rows, res.tissue_columns,
                                                             turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)), tp);

@@ -6,8 +6,10 @@
 // prints a table and writes DIR/extremes.csv (all-or-nothing). tests/cell/extremes_physics.cpp
 // runs the same cases (examples/extremes/cases.hpp) at coarse resolution with step caps.
 //
-//   extremes [--wall-particles 96] [--max-steps 400000] [--tissue 20x20]
+//   extremes [--scene FILE] [--wall-particles 96] [--max-steps 400000] [--tissue 20x20]
 //            [--tissue-max-steps 2000] [--only SUBSTRING] [--out DIR]
+// --scene takes the base material (and its wall-particle count) from a scene file
+// (docs/scene.md); every case then changes one thing of that material instead of apple's.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include <turgor/io/csv.hpp>
+#include <turgor/scene/scene.hpp>
 
 #include "cases.hpp"
 
@@ -24,7 +27,9 @@ int main(int argc, char** argv) {
   std::string out = "extremes_out";
   std::string only;
   int tissue_rows = res.tissue_rows, tissue_columns = res.tissue_columns;
-  app.add_option("--wall-particles", res.wall_particles, "wall particles per cell (>= 12)")
+  std::string scene_file;
+  app.add_option("--scene", scene_file, "scene file whose material the cases start from (docs/scene.md)");
+  auto* o_wp = app.add_option("--wall-particles", res.wall_particles, "wall particles per cell (>= 12)")
       ->check(CLI::Range(12, 100000))
       ->capture_default_str();
   app.add_option("--max-steps", res.max_steps, "step cap per relaxation")
@@ -42,6 +47,21 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "run only the cases whose name contains this text");
   app.add_option("--out", out, "output directory")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (!scene_file.empty()) {
+    try {  // checked before anything runs or is written
+      const turgor::scene::Scene scene = turgor::scene::load_scene(scene_file);
+      const turgor::CellParameters cell = turgor::scene::to_material(scene).cell;
+      if (!o_wp->count()) res.wall_particles = scene.cell.wall_particles;
+      res.base = [cell](int n) {
+        turgor::CellParameters p = cell;  // the presets depend on n only through n itself
+        p.wall_particles = n;
+        return p;
+      };
+    } catch (const turgor::Error& e) {
+      std::fprintf(stderr, "extremes: error: %s\n", e.what());
+      return 1;
+    }
+  }
   res.tissue_rows = tissue_rows;
   res.tissue_columns = tissue_columns;
 
