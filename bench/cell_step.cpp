@@ -4,6 +4,9 @@
 //   turgor_bench --benchmark_filter=cell_step
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstddef>
+
 #include <turgor/turgor.hpp>
 
 #include "common.hpp"
@@ -27,6 +30,21 @@ struct BarePolicies : turgor::DefaultCellPolicies {
   using Contraction = turgor::NoContraction;
   using MassTransfer = turgor::NoMassTransfer;
   using Attraction = turgor::NoAttraction;
+};
+
+// Neighbour search: the cell list rebuilt every step (the search before the Verlet list) and
+// the Verlet list at several skins (fractions of the cutoff). Every Verlet row computes
+// bitwise the same trajectory; only the cost differs.
+struct CellListPolicies : turgor::DefaultCellPolicies {
+  using Neighbors = turgor::CellList;
+};
+template <int SkinPercent>
+struct Skin : turgor::VerletList {
+  Skin() : turgor::VerletList(SkinPercent / 100.0) {}
+};
+template <int SkinPercent>
+struct SkinPolicies : turgor::DefaultCellPolicies {
+  using Neighbors = Skin<SkinPercent>;
 };
 
 /// A cell in a dried osmotic state (X/X0 = 0.8), so contraction and osmosis are active.
@@ -56,11 +74,23 @@ void cell_step(benchmark::State& state) {
   const double particles = static_cast<double>(cell.fluid().size() + 2 * cell.wall().size());
   turgor_bench::set_step_counters(state, particles, static_cast<double>(cell.fluid().size()));
   state.counters["bytes_per_particle"] = heap / particles;
+  if constexpr (requires { cell.neighbors().rebuilds(); }) {
+    const auto& n = cell.neighbors();
+    state.counters["steps_per_rebuild"] =
+        static_cast<double>(n.builds()) / static_cast<double>(std::max<std::size_t>(n.rebuilds(), 1));
+  }
 }
 
 }  // namespace
 
 BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(96)->Arg(48)->UseRealTime();
+BENCHMARK(cell_step<CellListPolicies>)->Name("cell_step/cell_list")->Arg(96)->Arg(48)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<0>>)->Name("cell_step/skin:0.00")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<5>>)->Name("cell_step/skin:0.05")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<10>>)->Name("cell_step/skin:0.10")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<15>>)->Name("cell_step/skin:0.15")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<25>>)->Name("cell_step/skin:0.25")->Arg(96)->UseRealTime();
+BENCHMARK(cell_step<SkinPolicies<40>>)->Name("cell_step/skin:0.40")->Arg(96)->UseRealTime();
 BENCHMARK(cell_step<NoBendingPolicies>)->Name("cell_step/no_bending")->Arg(96)->UseRealTime();
 BENCHMARK(cell_step<NoContractionPolicies>)->Name("cell_step/no_contraction")->Arg(96)->UseRealTime();
 BENCHMARK(cell_step<NoOsmosisPolicies>)->Name("cell_step/no_osmosis")->Arg(96)->UseRealTime();

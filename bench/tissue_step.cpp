@@ -30,17 +30,19 @@ turgor::TissueLayout layout_of(int cells, double pitch) {
   }
 }
 
+template <class T>
 struct Prepared {
   int cells = 0;
   int wall = 0;
   double heap = 0.0;  // bytes held by the tissue
-  std::unique_ptr<turgor::Tissue> tissue;
+  std::unique_ptr<T> tissue;
 };
 
 /// The warmed-up tissue of the last request, reused by the next benchmark of the same size
 /// (the threads:1 and threads:2 rows share one warm-up; the state keeps evolving).
-turgor::Tissue& prepared_tissue(int cells, int wall, double& heap) {
-  static Prepared cache;
+template <class T>
+T& prepared_tissue(int cells, int wall, double& heap) {
+  static Prepared<T> cache;
   if (cache.tissue && cache.cells == cells && cache.wall == wall) {
     heap = cache.heap;
     return *cache.tissue;
@@ -49,21 +51,22 @@ turgor::Tissue& prepared_tissue(int cells, int wall, double& heap) {
   const double heap0 = turgor_bench::heap_bytes();
   const turgor::CellParameters p = turgor::materials::apple(wall);
   const turgor::TissueParameters tp{};
-  auto t = std::make_unique<turgor::Tissue>(
+  auto t = std::make_unique<T>(
       p, layout_of(cells, turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)), tp);
   const double dt = t->time_step_limits().stable();
   for (int i = 0; i < warmup_steps; ++i) t->step(dt);
-  cache = Prepared{cells, wall, turgor_bench::heap_bytes() - heap0, std::move(t)};
+  cache = Prepared<T>{cells, wall, turgor_bench::heap_bytes() - heap0, std::move(t)};
   heap = cache.heap;
   return *cache.tissue;
 }
 
+template <class T>
 void tissue_step(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
   const int wall = static_cast<int>(state.range(1));
   const turgor_bench::ScopedThreads scoped(static_cast<int>(state.range(2)));
   double heap = 0.0;
-  turgor::Tissue& tissue = prepared_tissue(cells, wall, heap);
+  T& tissue = prepared_tissue<T>(cells, wall, heap);
   const double dt = tissue.time_step_limits().stable();
   for (auto _ : state) {
     tissue.step(dt);
@@ -83,7 +86,19 @@ void tissue_step(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(tissue_step)
+// The neighbour search before the Verlet list: every cell's cell list rebuilt every step.
+struct CellListPolicies : turgor::DefaultCellPolicies {
+  using Neighbors = turgor::CellList;
+};
+BENCHMARK(tissue_step<turgor::BasicTissue<CellListPolicies>>)
+    ->Name("tissue_step_cell_list")
+    ->ArgNames({"cells", "wall", "threads"})
+    ->Args({23, 96, 1})
+    ->Args({23, 96, 2})
+    ->UseRealTime();
+
+BENCHMARK(tissue_step<turgor::Tissue>)
+    ->Name("tissue_step")
     ->ArgNames({"cells", "wall", "threads"})
     ->Args({23, 96, 1})
     ->Args({23, 96, 2})

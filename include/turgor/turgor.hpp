@@ -11,6 +11,7 @@
 #include "turgor/neighbors/concepts.hpp"
 #include "turgor/neighbors/cell_list.hpp"
 #include "turgor/neighbors/brute_force.hpp"
+#include "turgor/neighbors/verlet_list.hpp"
 #include "turgor/fluid/concepts.hpp"
 #include "turgor/fluid/tait.hpp"
 #include "turgor/fluid/height.hpp"

@@ -106,12 +106,19 @@ TEST_CASE("K x 100: the kinetic-energy guard halves dt once, then the cell relax
   CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.02));
 }
 
-TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates past 20 A_hex and hits its cap") {
+TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates past 10 A_hex, inside its wall") {
   const auto stiff = run("G x 100", 200000);
   check_equilibrium(stiff);
   CHECK(stiff.area_over_hexagon < reference_area());
+  // Whether the heavy fluid of the 22x-inflated cell settles or keeps sloshing past the cap
+  // turns on rounding: with the cell list's pair order it sloshed to the 60,000-step cap, with
+  // the Verlet list's it settles at 43,000 steps (docs/extremes.md). Both are documented ends;
+  // what must hold is the inflation, a finite state and no fluid outside the wall.
   const auto soft = run("G x 0.01", 60000);
-  check_capped(soft, 60000);
+  CHECK((soft.outcome == Outcome::equilibrium || soft.outcome == Outcome::convergence));
+  if (soft.outcome == Outcome::convergence) check_capped(soft, 60000);
+  CHECK(soft.finite);
+  CHECK(soft.escaped == 0);
   CHECK(soft.area_over_hexagon > 10.0);
 }
 

@@ -32,7 +32,7 @@
 #include "turgor/geometry/polygon.hpp"
 #include "turgor/integrators/leapfrog.hpp"
 #include "turgor/kernels/quartic.hpp"
-#include "turgor/neighbors/cell_list.hpp"
+#include "turgor/neighbors/verlet_list.hpp"
 #include "turgor/transfer/osmotic.hpp"
 #include "turgor/wall/bending.hpp"
 #include "turgor/wall/contraction.hpp"
@@ -53,7 +53,7 @@ struct DefaultCellPolicies {
   using Contraction = LinearContraction;
   using Attraction = LennardJonesAttraction;
   using Integrator = Leapfrog;
-  using Neighbors = CellList;
+  using Neighbors = VerletList;  // docs/performance.md "Verlet list": before/after
 };
 
 /// Structure-of-arrays fluid state.
@@ -180,6 +180,8 @@ class BasicCell {
   // ---- state ----------------------------------------------------------------------------
   [[nodiscard]] const FluidParticles& fluid() const noexcept { return fluid_; }
   [[nodiscard]] const WallParticles& wall() const noexcept { return wall_; }
+  /// The neighbour search of the latest rate evaluation (e.g. a VerletList's rebuild count).
+  [[nodiscard]] const Neighbors& neighbors() const noexcept { return neighbors_; }
   [[nodiscard]] FluidParticles& fluid() noexcept { return fluid_; }
   [[nodiscard]] WallParticles& wall() noexcept { return wall_; }
   [[nodiscard]] const CellParameters& parameters() const noexcept { return params_; }

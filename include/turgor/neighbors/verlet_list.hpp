@@ -1,0 +1,192 @@
+#pragma once
+/// \file
+/// Verlet neighbour list with a skin, reused between steps while it is provably complete.
+///
+/// A rebuild indexes the points in a CellList with the enlarged radius r_list = cutoff (1 + s)
+/// (s = skin fraction) and stores, for every point i, the points j > i that were within r_list,
+/// in ascending j (compressed rows). Between rebuilds build() only checks validity: a pair's
+/// distance changes by at most d_i + d_j <= 2 d_max, where d_max is the largest displacement
+/// of any point since the rebuild, so every pair now closer than the current cutoff is stored
+/// as long as
+///
+///     cutoff + 2 d_max <= r_list.
+///
+/// That covers both triggers of the textbook rule: a particle that moved more than half the
+/// skin, and a cutoff (here the smoothing length of a swelling cell) that grew into the skin.
+/// When it fails, or the point count changed, build() rebuilds.
+///
+/// for_each_pair visits the stored candidates in ascending (i, j) and reports those with
+/// r2 < cutoff^2 (the cutoff of the latest build() call), x_ij = x_i - x_j computed from the
+/// current positions: the same pairs and the same floating-point values as CellList, always in
+/// the same order. So the sums a caller accumulates do not depend on the skin, on when the list
+/// was last rebuilt, or on whether it was rebuilt after a restart: a run is bitwise the same
+/// for any skin (tested). (CellList visits in grid order, so a CellList run and a VerletList
+/// run differ by rounding.)
+///
+/// Memory: the rebuild positions (16 bytes a point) and the rows (4 bytes a candidate pair plus
+/// 8 a point), besides the CellList. Nothing is allocated by a build() that does not rebuild, nor by a
+/// rebuild once the buffers have grown.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "turgor/config.hpp"
+#include "turgor/core/error.hpp"
+#include "turgor/core/types.hpp"
+#include "turgor/neighbors/cell_list.hpp"
+#include "turgor/neighbors/concepts.hpp"
+
+namespace turgor {
+
+/// Verlet list over a CellList; see the file comment. Not thread-safe for concurrent build();
+/// the const queries may run concurrently.
+class VerletList {
+ public:
+  /// Default skin as a fraction of the cutoff, chosen by `turgor_bench
+  /// --benchmark_filter=cell_step/skin` (docs/performance.md "Verlet skin").
+  static constexpr double default_skin_fraction = 0.10;
+  /// Largest skin accepted: beyond it the candidate list is mostly dead weight.
+  static constexpr double max_skin_fraction = 2.0;
+
+  VerletList() = default;
+  /// Throws ParameterError naming "skin_fraction" unless 0 <= skin_fraction <= 2. A zero skin
+  /// rebuilds on every build() in which anything moved.
+  explicit VerletList(double skin_fraction) : skin_fraction_(skin_fraction) {
+    if (!(skin_fraction >= 0.0 && skin_fraction <= max_skin_fraction)) {
+      throw ParameterError("skin_fraction", skin_fraction,
+                           "[0, " + std::to_string(max_skin_fraction) + "]");
+    }
+  }
+
+  /// Makes the list valid for `points` and `cutoff` (m), rebuilding only when needed (see the
+  /// file comment). Throws ParameterError naming "cutoff" unless 0 < cutoff < inf, and
+  /// InstabilityError if a point is not finite; on a throw the previous list is left untouched.
+  void build(std::span<const Vec2> points, double cutoff);
+
+  /// f(int i, int j, const Vec2& x_ij, double r2) once for every pair with i < j and
+  /// r2 = |x_i - x_j|^2 < cutoff^2, in ascending (i, j). `points` must be the span given to
+  /// the latest build().
+  template <class F>
+  void for_each_pair(std::span<const Vec2> points, F&& f) const;
+
+  /// f(int j, const Vec2& x_qj, double r2) for every point j with |q - x_j|^2 < cutoff^2.
+  /// Served by the cell list of the last rebuild, which is still complete (see the file
+  /// comment: a point found within cutoff now was within r_list of it at the rebuild).
+  template <class F>
+  void for_each_neighbor(std::span<const Vec2> points, const Vec2& q, F&& f) const;
+
+  [[nodiscard]] double skin_fraction() const noexcept { return skin_fraction_; }
+  /// Cutoff of the latest build() call (m); 0 before the first.
+  [[nodiscard]] double cutoff() const noexcept { return cutoff_; }
+  /// Radius the stored candidates were gathered with (m).
+  [[nodiscard]] double list_radius() const noexcept { return list_radius_; }
+  [[nodiscard]] std::size_t size() const noexcept { return reference_.size(); }
+  /// Candidate pairs stored (within list_radius() at the last rebuild).
+  [[nodiscard]] std::size_t candidate_pairs() const noexcept { return columns_.size(); }
+  /// Rebuilds so far and build() calls so far: their ratio is the reuse the skin buys.
+  [[nodiscard]] std::size_t rebuilds() const noexcept { return rebuilds_; }
+  [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
+
+ private:
+  [[nodiscard]] bool still_valid(std::span<const Vec2> points, double cutoff) const;
+  void rebuild(std::span<const Vec2> points, double cutoff);
+
+  double skin_fraction_ = default_skin_fraction;
+  double cutoff_ = 0.0;
+  double cutoff2_ = 0.0;
+  double list_radius_ = 0.0;
+  std::size_t rebuilds_ = 0;
+  std::size_t builds_ = 0;
+  bool built_ = false;
+  CellList grid_;
+  std::vector<Vec2> reference_;             // positions at the last rebuild
+  std::vector<int> row_start_;              // row i: columns_[row_start_[i] .. row_start_[i+1])
+  std::vector<int> columns_;                // j > i, ascending within a row
+  std::vector<int> next_;                     // scratch: fill position of each row
+};
+
+inline bool VerletList::still_valid(std::span<const Vec2> points, double cutoff) const {
+  if (!built_ || points.size() != reference_.size()) return false;
+  const double slack = list_radius_ - cutoff;  // room for 2 d_max
+  if (!(slack >= 0.0)) return false;
+  const double limit2 = 0.25 * slack * slack;  // d_max^2 <= (slack / 2)^2
+  const Vec2* p = points.data();
+  const Vec2* r = reference_.data();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // A NaN fails the comparison and forces a rebuild, whose CellList reports it.
+    if (!((p[i] - r[i]).squaredNorm() <= limit2)) return false;
+  }
+  return true;
+}
+
+inline void VerletList::build(std::span<const Vec2> points, double cutoff) {
+  detail::check_neighbor_build_input(points.size(), cutoff);
+  ++builds_;
+  if (still_valid(points, cutoff)) {
+    cutoff_ = cutoff;
+    cutoff2_ = cutoff * cutoff;
+    return;
+  }
+  rebuild(points, cutoff);
+}
+
+inline void VerletList::rebuild(std::span<const Vec2> points, double cutoff) {
+  const double radius = cutoff * (1.0 + skin_fraction_);
+  grid_.build(points, radius);  // a throw (non-finite point) leaves grid_ and this list as they were
+  const std::size_t n = points.size();
+  // Two passes over the grid (count, then fill) instead of a pair buffer: a rebuild is rare
+  // (every 70-700 steps in a relaxing cell), memory is not.
+  row_start_.assign(n + 1, 0);
+  int* start = row_start_.data();
+  grid_.for_each_pair(points, [start](int i, int, const Vec2&, double) { ++start[i + 1]; });
+  for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
+  columns_.resize(static_cast<std::size_t>(start[n]));
+  next_.assign(row_start_.begin(), row_start_.end() - 1);
+  int* next = next_.data();
+  int* col = columns_.data();
+  grid_.for_each_pair(points, [next, col](int i, int j, const Vec2&, double) { col[next[i]++] = j; });
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(columns_.begin() + row_start_[i], columns_.begin() + row_start_[i + 1]);
+  }
+  reference_.assign(points.begin(), points.end());
+  cutoff_ = cutoff;
+  cutoff2_ = cutoff * cutoff;
+  list_radius_ = radius;
+  built_ = true;
+  ++rebuilds_;
+}
+
+template <class F>
+void VerletList::for_each_pair(std::span<const Vec2> points, F&& f) const {
+  TURGOR_ASSERT(points.size() == reference_.size());
+  const Vec2* p = points.data();
+  const int* start = row_start_.data();
+  const int* col = columns_.data();
+  const int n = static_cast<int>(reference_.size());
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xi = p[i];
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      const int j = col[k];
+      const Vec2 x_ij = xi - p[j];
+      const double r2 = x_ij.squaredNorm();
+      if (r2 < cutoff2_) f(i, j, x_ij, r2);
+    }
+  }
+}
+
+template <class F>
+void VerletList::for_each_neighbor(std::span<const Vec2> points, const Vec2& q, F&& f) const {
+  TURGOR_ASSERT(points.size() == reference_.size());
+  if (!built_) return;
+  const double c2 = cutoff2_;
+  grid_.for_each_neighbor(points, q, [&](int j, const Vec2& x_qj, double r2) {
+    if (r2 < c2) f(j, x_qj, r2);
+  });
+}
+
+static_assert(NeighborSearch<VerletList>);
+
+}  // namespace turgor
