@@ -39,3 +39,16 @@ endif()
 add_executable(extremes extremes/main.cpp)
 target_link_libraries(extremes PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
 turgor_set_warnings(extremes)
+
+# What each numerical setting costs and buys (README "Speed and accuracy").
+add_executable(speed_accuracy speed_accuracy/main.cpp)
+target_link_libraries(speed_accuracy PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
+turgor_set_warnings(speed_accuracy)
+target_compile_definitions(speed_accuracy PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+if(TURGOR_BUILD_TESTS)
+  add_test(NAME speed_accuracy_smoke
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/speed_accuracy/smoke.sh $<TARGET_FILE:speed_accuracy>
+      ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_scratch)
+  set_tests_properties(speed_accuracy_smoke PROPERTIES LABELS "physics" TIMEOUT 300
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endif()
