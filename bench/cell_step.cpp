@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <numeric>
+#include <random>
+#include <vector>
 
 #include <turgor/turgor.hpp>
 
@@ -60,11 +63,9 @@ turgor::BasicCell<Policies> prepared_cell(int wall_particles) {
   return cell;
 }
 
-template <class Policies>
-void cell_step(benchmark::State& state) {
-  const double heap0 = turgor_bench::heap_bytes();
-  auto cell = prepared_cell<Policies>(static_cast<int>(state.range(0)));
-  const double heap = turgor_bench::heap_bytes() - heap0 + static_cast<double>(sizeof(cell));
+/// Times steps of `cell` and sets the per-particle counters; returns the particle count.
+template <class CellT>
+double time_steps(benchmark::State& state, CellT& cell) {
   const double dt = 0.5 * cell.time_step_limits().stable();
   for (auto _ : state) {
     cell.step(dt);
@@ -73,6 +74,15 @@ void cell_step(benchmark::State& state) {
   // fluid + wall + virtual (wall-midpoint) particles: every point of the neighbour search.
   const double particles = static_cast<double>(cell.fluid().size() + 2 * cell.wall().size());
   turgor_bench::set_step_counters(state, particles, static_cast<double>(cell.fluid().size()));
+  return particles;
+}
+
+template <class Policies>
+void cell_step(benchmark::State& state) {
+  const double heap0 = turgor_bench::heap_bytes();
+  auto cell = prepared_cell<Policies>(static_cast<int>(state.range(0)));
+  const double heap = turgor_bench::heap_bytes() - heap0 + static_cast<double>(sizeof(cell));
+  const double particles = time_steps(state, cell);
   state.counters["bytes_per_particle"] = heap / particles;
   if constexpr (requires { cell.neighbors().rebuilds(); }) {
     const auto& n = cell.neighbors();
@@ -81,8 +91,27 @@ void cell_step(benchmark::State& state) {
   }
 }
 
+/// Spatial order: the same prepared cell with its fluid particles stored in a random order
+/// (fixed seed) instead of the lattice's row order, so every neighbour access jumps in memory.
+void cell_step_shuffled(benchmark::State& state) {
+  auto cell = prepared_cell<turgor::DefaultCellPolicies>(static_cast<int>(state.range(0)));
+  turgor::FluidParticles& f = cell.fluid();
+  std::vector<std::size_t> order(f.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937(42));
+  const auto permute = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t i = 0; i < order.size(); ++i) v[i] = copy[order[i]];
+  };
+  permute(f.position), permute(f.velocity), permute(f.acceleration), permute(f.density);
+  permute(f.density_rate), permute(f.mass), permute(f.mass_rate), permute(f.pressure);
+  time_steps(state, cell);
+}
+
 }  // namespace
 
+BENCHMARK(cell_step_shuffled)->Name("cell_step/shuffled_fluid")->Arg(96)->Arg(192)->UseRealTime();
+BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(192)->UseRealTime();
 BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(96)->Arg(48)->UseRealTime();
 BENCHMARK(cell_step<CellListPolicies>)->Name("cell_step/cell_list")->Arg(96)->Arg(48)->UseRealTime();
 BENCHMARK(cell_step<SkinPolicies<0>>)->Name("cell_step/skin:0.00")->Arg(96)->UseRealTime();
