@@ -175,9 +175,10 @@ int run(const Method& method, const turgor::scene::Scene& scene) {
     const turgor::TimeStepLimits lim = cell.time_step_limits();
     std::fprintf(stderr,
                  "X/X0 = %.2f: stable dt %.3f ns set by %s (acoustic %.2f, viscous %.1f, wall "
-                 "spring %.2f, dashpot %.2f, contact %.2f ns)\n",
+                 "spring %.2f, dashpot %.2f, contact %.2f, osmosis %.3g ns)\n",
                  x, lim.stable() * 1e9, std::string(lim.limiting()).c_str(), lim.acoustic * 1e9,
-                 lim.viscous * 1e9, lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9);
+                 lim.viscous * 1e9, lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9,
+                 lim.osmosis * 1e9);
     std::size_t steps = 0;
     bool converged = true;
     double dt = 0.0;

@@ -99,10 +99,13 @@ TEST_CASE("zero turgor: P_T0 = 0 is refused; a state with P_T = Pi = 0 deflates 
   CHECK(r.area_over_hexagon > 1.0);       // ... toward the unstretched wall, slowly (osmosis)
 }
 
-TEST_CASE("K x 100: the kinetic-energy guard halves dt once, then the cell relaxes") {
+TEST_CASE("K x 100: the osmosis dt limit sets the step, and the cell relaxes without a rescue") {
+  // Before the osmosis limit existed (time_step.hpp) this case ran at lambda dt ~ 1.6 and was
+  // rescued by one KE-guard halving (docs/extremes.md).
   const auto r = run("K x 100", 200000);
   check_equilibrium(r);
-  CHECK(r.dt_reductions >= 1);
+  CHECK(r.dt_reductions == 0);
+  CHECK(r.limiting == "osmosis");
   CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.02));
 }
 

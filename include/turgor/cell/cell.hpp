@@ -671,6 +671,16 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   double k_contact = contact.stiffness(0.9);
   k_contact *= std::max(1.0, state_.attraction_strength_ratio);
   t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min, wall_.mass) / k_contact);
+  if constexpr (Transfer::enabled) {
+    if (state_.permeability > 0.0 && !fluid_.position.empty()) {
+      const double area = std::abs(polygon_area());
+      const double surface = cylinder_surface_area(wall_perimeter(), height_, area);
+      const double rho = std::max(rho_max, eos_.reference_density());
+      const double lambda = surface * state_.permeability * rho * rho * c * c /
+                            (static_cast<double>(fluid_.size()) * m_f_min);
+      if (lambda > 0.0) t.osmosis = 1.0 / lambda;
+    }
+  }
   return t;
 }
 

@@ -9,6 +9,13 @@
 ///                                    sides of a particle is m_w/(2 gamma); the trial cell
 ///                                    needed the extra factor 1/2: trial-cell.md §4.2)
 ///   contact      0.3 sqrt(m / k_LJ)  k_LJ the LJ stiffness at 0.9 r0, m the lighter particle
+///   osmosis      1 / lambda, lambda = A_c L_p rho_max^2 c^2 / (n_f m_min): the rate at which
+///                A.18 pulls a particle's pressure toward -Pi. Linearised, dm_i/dt =
+///                -(A_c L_p rho_i / n_f)(P_i + Pi) adds (rho_i / m_i) dm_i/dt to d rho_i/dt
+///                (A.14) and dP = c^2 d rho, so a pressure error decays as exp(-lambda t); the
+///                explicit update of it is stable for lambda dt < 2, and the limit keeps
+///                lambda dt <= 1 (no overshoot). Far from binding in the presets; it binds
+///                when L_p or K is raised a hundredfold (docs/extremes.md).
 ///
 /// All limits are reported so a user sees which term sets dt.
 #include <algorithm>
@@ -27,10 +34,21 @@ struct TimeStepLimits {
   double wall_spring = std::numeric_limits<double>::infinity();  ///< [s]
   double dashpot = std::numeric_limits<double>::infinity();      ///< [s]
   double contact = std::numeric_limits<double>::infinity();      ///< [s]
+  double osmosis = std::numeric_limits<double>::infinity();      ///< [s]
+
+  /// Each limit becomes the smaller of its own and `o`'s (a tissue's limits over its cells).
+  void take_smaller(const TimeStepLimits& o) noexcept {
+    acoustic = std::min(acoustic, o.acoustic);
+    viscous = std::min(viscous, o.viscous);
+    wall_spring = std::min(wall_spring, o.wall_spring);
+    dashpot = std::min(dashpot, o.dashpot);
+    contact = std::min(contact, o.contact);
+    osmosis = std::min(osmosis, o.osmosis);
+  }
 
   /// The smallest limit [s].
   [[nodiscard]] double stable() const noexcept {
-    return std::min({acoustic, viscous, wall_spring, dashpot, contact});
+    return std::min({acoustic, viscous, wall_spring, dashpot, contact, osmosis});
   }
   /// Name of the term that sets the stable step.
   [[nodiscard]] std::string_view limiting() const noexcept {
@@ -39,6 +57,7 @@ struct TimeStepLimits {
     if (s == wall_spring) return "wall_spring";
     if (s == acoustic) return "acoustic";
     if (s == contact) return "contact";
+    if (s == osmosis) return "osmosis";
     return "viscous";
   }
 };

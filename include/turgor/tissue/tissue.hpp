@@ -152,12 +152,7 @@ class BasicTissue {
     TimeStepLimits t = cells_.front().time_step_limits();
     double m_min = cells_.front().wall().mass;
     for (const CellType& c : cells_) {
-      const TimeStepLimits u = c.time_step_limits();
-      t.acoustic = std::min(t.acoustic, u.acoustic);
-      t.viscous = std::min(t.viscous, u.viscous);
-      t.wall_spring = std::min(t.wall_spring, u.wall_spring);
-      t.dashpot = std::min(t.dashpot, u.dashpot);
-      t.contact = std::min(t.contact, u.contact);
+      t.take_smaller(c.time_step_limits());
       m_min = std::min(m_min, c.wall().mass);
     }
     // Dashpots: a corner particle carries two wall dashpots and up to two pectin dashpots;

@@ -1,0 +1,92 @@
+// The osmosis time-step limit (time_step.hpp): its derived rate lambda is checked against the
+// explicit update's stability bound lambda dt < 2 — stable at the limit (lambda dt = 1),
+// unstable at 3x it — in a cell whose permeability is raised until osmosis sets dt.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "turgor/turgor.hpp"
+
+namespace {
+
+/// A fresh apple cell at 24 wall particles with L_p scaled by `lp_scale`, a few steps in.
+turgor::Cell permeable_cell(double lp_scale) {
+  turgor::CellParameters p = turgor::materials::apple(24);
+  p.permeability *= lp_scale;
+  turgor::Cell cell(p);
+  return cell;
+}
+
+}  // namespace
+
+TEST_CASE("osmosis limit: far from binding in the apple preset") {
+  const turgor::Cell cell = permeable_cell(1.0);
+  const turgor::TimeStepLimits t = cell.time_step_limits();
+  CHECK(std::isfinite(t.osmosis));
+  CHECK(t.osmosis > 10.0 * t.stable());
+  CHECK(t.limiting() != std::string("osmosis"));
+}
+
+TEST_CASE("osmosis limit: scales as 1 / L_p, and a closed wall has none") {
+  const double base = permeable_cell(1.0).time_step_limits().osmosis;
+  CHECK(permeable_cell(10.0).time_step_limits().osmosis == doctest::Approx(base / 10.0).epsilon(1e-12));
+  CHECK(std::isinf(permeable_cell(0.0).time_step_limits().osmosis));
+  // A model without mass transfer has no osmosis limit whatever L_p.
+  struct Closed : turgor::DefaultCellPolicies {
+    using MassTransfer = turgor::NoMassTransfer;
+  };
+  turgor::CellParameters p = turgor::materials::apple(24);
+  p.permeability *= 1e4;
+  CHECK(std::isinf(turgor::BasicCell<Closed>(p).time_step_limits().osmosis));
+}
+
+TEST_CASE("osmosis limit: stable at the limit, unstable at 3x it (lambda dt = 3 > 2)") {
+  // L_p x 1e4: osmosis now sets dt by a wide margin over every mechanical limit.
+  const double scale = 1e4;
+  {
+    turgor::Cell cell = permeable_cell(scale);
+    const turgor::TimeStepLimits t = cell.time_step_limits();
+    REQUIRE(t.limiting() == std::string("osmosis"));
+    turgor::RelaxationSettings s;
+    s.max_steps = 4000;
+    s.max_dt_reductions = 0;  // any runaway is a failure, not a rescue
+    s.dt_update_interval = 10;
+    try {
+      turgor::relax(cell, s);
+    } catch (const turgor::ConvergenceError&) {
+      // the cap is fine: the point is that nothing blew up
+    }
+    for (double rho : cell.fluid().density) REQUIRE(std::isfinite(rho));
+    CHECK(cell.density_error() < 0.05);
+  }
+  {
+    turgor::Cell cell = permeable_cell(scale);
+    const double dt = 3.0 * cell.time_step_limits().osmosis;
+    turgor::RelaxationSettings s;
+    s.max_steps = 4000;
+    s.fixed_dt = dt;
+    s.max_dt_reductions = 0;
+    CHECK_THROWS_AS(turgor::relax(cell, s), turgor::InstabilityError);
+  }
+}
+
+TEST_CASE("osmosis limit: the derived rate is sharp — the pressure mode turns unstable at lambda dt = 2") {
+  // Measured once by hand at L_p x 1e4: 4,000 steps at 1.95 / lambda leave a density error of
+  // 9e-7, at 2.05 / lambda 4e-3. Bracketing the bound between 1.9 and 2.2 pins the derived
+  // lambda to within about 10 %: a wrong factor in it (rho, n_f, the surface) fails here.
+  const auto density_error_at = [](double lambda_dt) {
+    turgor::Cell cell = permeable_cell(1e4);
+    turgor::RelaxationSettings s;
+    s.max_steps = 4000;
+    s.fixed_dt = lambda_dt * cell.time_step_limits().osmosis;
+    s.max_dt_reductions = 0;
+    try {
+      turgor::relax(cell, s);
+    } catch (const turgor::ConvergenceError&) {
+    }
+    return cell.density_error();
+  };
+  CHECK(density_error_at(1.9) < 1e-5);
+  CHECK(density_error_at(2.2) > 1e-3);
+}
