@@ -256,15 +256,29 @@ int run(const Options& opt, const Method& method) {
   std::sort(dried.begin(), dried.end(), std::greater<>());
   dried.erase(std::unique(dried.begin(), dried.end()), dried.end());
   const std::size_t total_states = opt.materials.size() * (1 + 2 * dried.size());
-  std::size_t done_states = 0, computed_states = 0;
+  std::size_t done_states = 0;
+  // Time left: fresh states (one per material) cost several dried ones (paper apple: 230 s
+  // against about 60 s), so each kind is extrapolated from its own finished states; until one
+  // of a kind has run, the estimate is unknown and says so.
+  std::size_t fresh_done = 0, dried_done = 0, fresh_run_n = 0, dried_run_n = 0;
+  double fresh_seconds = 0.0, dried_seconds = 0.0;
+  const std::size_t total_dried = total_states - opt.materials.size();
   const auto progress = [&](const std::string& what) {
     const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
-    const double left = computed_states > 0
-                            ? elapsed / static_cast<double>(computed_states) *
-                                  static_cast<double>(total_states - done_states)
-                            : NAN;
-    std::fprintf(stderr, "[%zu/%zu states, %.0f s elapsed, ~%.0f s left] %s\n", done_states,
-                 total_states, elapsed, left, what.c_str());
+    const std::size_t fresh_left = opt.materials.size() - fresh_done;
+    const std::size_t dried_left = total_dried - dried_done;
+    const double per_fresh = fresh_run_n > 0 ? fresh_seconds / static_cast<double>(fresh_run_n) : NAN;
+    const double per_dried = dried_run_n > 0 ? dried_seconds / static_cast<double>(dried_run_n) : NAN;
+    const double left = (fresh_left > 0 ? static_cast<double>(fresh_left) * per_fresh : 0.0) +
+                        (dried_left > 0 ? static_cast<double>(dried_left) * per_dried : 0.0);
+    char eta[64];
+    if (std::isfinite(left))
+      std::snprintf(eta, sizeof eta, "~%.0f s left", left);
+    else
+      std::snprintf(eta, sizeof eta, "time left known after the first %s state",
+                    fresh_run_n == 0 ? "fresh" : "dried");
+    std::fprintf(stderr, "[%zu/%zu states, %.0f s elapsed, %s] %s\n", done_states, total_states,
+                 elapsed, eta, what.c_str());
   };
 
   std::stop_source stop;
@@ -315,6 +329,7 @@ int run(const Options& opt, const Method& method) {
     // Relaxes t (or, resuming, loads the state saved under `key`) and checkpoints the result.
     const auto settle = [&](turgor::Tissue& t, const std::string& key, const std::string& what) {
       const fs::path ck = checkpoint_of(key);
+      const bool is_fresh = key.ends_with("_fresh");
       if (opt.resume && fs::exists(ck)) {
         turgor::io::CheckpointMetadata meta;
         t = turgor::io::load_checkpoint<turgor::Tissue>(ck, &meta);
@@ -325,11 +340,13 @@ int run(const Options& opt, const Method& method) {
                                   "'; use the same options or another --out");
         }
         ++done_states;
+        ++(is_fresh ? fresh_done : dried_done);
         std::fprintf(stderr, "    %s: resumed from %s\n", what.c_str(), ck.c_str());
         return Finished{std::stoul(meta.at("steps")), meta.at("converged") == "true", false};
       }
       current = what;
       progress(what);
+      const auto t0 = clock::now();
       Finished f;
       try {
         const auto r = turgor::relax(t, settings, stop.get_token());
@@ -344,7 +361,9 @@ int run(const Options& opt, const Method& method) {
       meta["converged"] = f.converged ? "true" : "false";
       turgor::io::save_checkpoint(ck, t, meta);
       ++done_states;
-      ++computed_states;
+      ++(is_fresh ? fresh_done : dried_done);
+      ++(is_fresh ? fresh_run_n : dried_run_n);
+      (is_fresh ? fresh_seconds : dried_seconds) += std::chrono::duration<double>(clock::now() - t0).count();
       return f;
     };
     turgor::Tissue fresh(m.cell, layout, m.tissue);
