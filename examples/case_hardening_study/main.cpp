@@ -276,7 +276,7 @@ int run(const Options& opt, const Method& method) {
       std::snprintf(eta, sizeof eta, "~%.0f s left", left);
     else
       std::snprintf(eta, sizeof eta, "time left known after the first %s state",
-                    fresh_run_n == 0 ? "fresh" : "dried");
+                    fresh_left > 0 && fresh_run_n == 0 ? "fresh" : "dried");
     std::fprintf(stderr, "[%zu/%zu states, %.0f s elapsed, %s] %s\n", done_states, total_states,
                  elapsed, eta, what.c_str());
   };
