@@ -231,3 +231,32 @@ TEST_CASE("VerletList in a cell: bitwise the brute-force run, for any skin") {
   CHECK(dried_cell_positions<WideSkin>(steps) == oracle);
   CHECK(dried_cell_positions<NoSkin>(steps) == oracle);
 }
+
+TEST_CASE("GatherVerletList: each query's row is the brute-force neighbour list, ascending, without itself") {
+  std::mt19937 rng(23);
+  auto p = jittered_lattice(18, 1.0, rng);
+  const std::size_t queries = 200;  // the rest are neighbours only (like a fixed wall)
+  const double cutoff = 2.2;
+  turgor::GatherVerletList g(0.15);
+  BruteForceNeighbors b;
+  for (int round = 0; round < 12; ++round) {
+    g.build(p, queries, cutoff);
+    b.build(p, cutoff);
+    for (std::size_t i = 0; i < queries; ++i) {
+      std::vector<std::pair<int, double>> got, want;
+      g.for_each_neighbor_of(p, i, [&](int j, const Vec2& x, double r2) {
+        CHECK(x == p[i] - p[static_cast<std::size_t>(j)]);
+        got.emplace_back(j, r2);
+      });
+      b.for_each_neighbor(p, p[i], [&](int j, const Vec2&, double r2) {
+        if (j != static_cast<int>(i)) want.emplace_back(j, r2);
+      });
+      REQUIRE(got == want);  // brute force visits in ascending j
+    }
+    displace(p, 0.06 * cutoff, rng);
+  }
+  CHECK(g.rebuilds() > 1);
+  CHECK(g.rebuilds() < g.builds());
+  CHECK_THROWS_AS(g.build(p, p.size() + 1, cutoff), turgor::ParameterError);
+  CHECK_THROWS_AS(turgor::GatherVerletList(-1.0), turgor::ParameterError);
+}

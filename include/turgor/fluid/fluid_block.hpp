@@ -22,11 +22,12 @@
 /// a quarter of the cell's stable-step rule (see time_step_fraction).
 ///
 /// Threads. With OpenMP, compute_rates() runs in parallel over fluid particles in the
-/// `gather` loop: each particle sums over its own neighbours (CellList::for_each_neighbor) in
-/// an order fixed by the cell list, and nothing is scattered, so the state is bitwise the
-/// same for any thread count. That evaluates every pair twice; the serial `pairs` loop
-/// evaluates each pair once and applies it to both particles (as BasicCell does), in another
-/// summation order, so its state differs from the gather loop's in the last bits.
+/// `gather` loop: each particle sums over its own neighbours (a GatherVerletList row, in
+/// ascending index), and nothing is scattered, so the state is bitwise the same for any thread
+/// count. That evaluates every pair twice; the serial `pairs` loop evaluates each pair once
+/// and applies it to both particles (as BasicCell does, through a VerletList), in another
+/// summation order, so its state differs from the gather loop's in the last bits. Both lists
+/// are reused between steps while valid (turgor/neighbors/verlet_list.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -41,7 +42,7 @@
 #include "turgor/fluid/tait.hpp"
 #include "turgor/integrators/leapfrog.hpp"
 #include "turgor/kernels/quartic.hpp"
-#include "turgor/neighbors/cell_list.hpp"
+#include "turgor/neighbors/verlet_list.hpp"
 #include "turgor/wall/lennard_jones.hpp"
 
 namespace turgor {
@@ -171,7 +172,9 @@ class FluidBlock {
   [[nodiscard]] double particle_mass() const noexcept { return mass_; }
   [[nodiscard]] double time() const noexcept { return time_; }
   [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
-  [[nodiscard]] const CellList& neighbors() const noexcept { return neighbors_; }
+  /// The neighbour lists of the two loops (only the one of parameters().loop is used).
+  [[nodiscard]] const GatherVerletList& gather_neighbors() const noexcept { return gather_; }
+  [[nodiscard]] const VerletList& pair_neighbors() const noexcept { return pairs_; }
 
   /// Heap bytes held by the particle arrays (capacities; the cell list's buffers excluded).
   [[nodiscard]] std::size_t array_bytes() const noexcept {
@@ -239,7 +242,8 @@ class FluidBlock {
   std::vector<Vec2> position_, velocity_, acceleration_;
   std::vector<double> density_, density_rate_, pressure_;
   std::vector<Vec2> points_;  // fluid positions (copied each step), then the fixed wall ring
-  CellList neighbors_;
+  GatherVerletList gather_;
+  VerletList pairs_;
   double time_ = 0.0;
   std::size_t steps_ = 0;
 };
@@ -261,7 +265,11 @@ inline void FluidBlock::compute_rates() {
   const double support = QuarticKernel::support_radius * h_;
   const double support2 = support * support;
   const std::span<const Vec2> pts(points_);
-  neighbors_.build(pts, std::max(support, r0_));
+  const double cutoff = std::max(support, r0_);
+  if (p_.loop == FluidBlockLoop::gather)
+    gather_.build(pts, nf, cutoff);
+  else
+    pairs_.build(pts, cutoff);
 
   const QuarticKernel kernel{};
   const double z = p_.height;
@@ -292,7 +300,7 @@ inline void FluidBlock::compute_rates() {
     for (std::ptrdiff_t s = 0; s < n; ++s) {
       const auto i = static_cast<std::size_t>(s);
       Accumulator acc;
-      neighbors_.for_each_neighbor(pts, pts[i], [&](int j, const Vec2& x_ij, double r2) {
+      gather_.for_each_neighbor_of(pts, i, [&](int j, const Vec2& x_ij, double r2) {
         if (j < n_fluid) {
           if (r2 >= support2 || r2 <= 0.0) return;  // also skips i itself
           Vec2 pair;
@@ -315,7 +323,7 @@ inline void FluidBlock::compute_rates() {
     acceleration_[i].setZero();
     density_rate_[i] = 0.0;
   }
-  neighbors_.for_each_pair(pts, [&](int i, int j, const Vec2& x_ij, double r2) {
+  pairs_.for_each_pair(pts, [&](int i, int j, const Vec2& x_ij, double r2) {
     if (i >= n_fluid) return;  // wall-wall (i < j, so j is a wall particle too)
     const auto ui = static_cast<std::size_t>(i);
     if (j < n_fluid) {

@@ -41,6 +41,46 @@
 
 namespace turgor {
 
+namespace detail {
+/// What decides whether a Verlet list still holds: the positions and the radius of its last
+/// rebuild, and the rule cutoff + 2 d_max <= r_list (see the file comment).
+class VerletReference {
+ public:
+  [[nodiscard]] bool still_valid(std::span<const Vec2> points, double cutoff) const {
+    if (!built_ || points.size() != positions_.size()) return false;
+    const double slack = radius_ - cutoff;  // room for 2 d_max
+    if (!(slack >= 0.0)) return false;
+    const double limit2 = 0.25 * slack * slack;  // d_max^2 <= (slack / 2)^2
+    const Vec2* p = points.data();
+    const Vec2* r = positions_.data();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      // A NaN fails the comparison and forces a rebuild, whose CellList reports it.
+      if (!((p[i] - r[i]).squaredNorm() <= limit2)) return false;
+    }
+    return true;
+  }
+  void remember(std::span<const Vec2> points, double radius) {
+    positions_.assign(points.begin(), points.end());
+    radius_ = radius;
+    built_ = true;
+  }
+  [[nodiscard]] bool built() const noexcept { return built_; }
+  [[nodiscard]] double radius() const noexcept { return radius_; }
+  [[nodiscard]] std::size_t size() const noexcept { return positions_.size(); }
+
+ private:
+  std::vector<Vec2> positions_;
+  double radius_ = 0.0;
+  bool built_ = false;
+};
+
+inline void check_skin_fraction(double skin_fraction, double max_skin_fraction) {
+  if (!(skin_fraction >= 0.0 && skin_fraction <= max_skin_fraction)) {
+    throw ParameterError("skin_fraction", skin_fraction, "[0, " + std::to_string(max_skin_fraction) + "]");
+  }
+}
+}  // namespace detail
+
 /// Verlet list over a CellList; see the file comment. Not thread-safe for concurrent build();
 /// the const queries may run concurrently.
 class VerletList {
@@ -55,10 +95,7 @@ class VerletList {
   /// Throws ParameterError naming "skin_fraction" unless 0 <= skin_fraction <= 2. A zero skin
   /// rebuilds on every build() in which anything moved.
   explicit VerletList(double skin_fraction) : skin_fraction_(skin_fraction) {
-    if (!(skin_fraction >= 0.0 && skin_fraction <= max_skin_fraction)) {
-      throw ParameterError("skin_fraction", skin_fraction,
-                           "[0, " + std::to_string(max_skin_fraction) + "]");
-    }
+    detail::check_skin_fraction(skin_fraction, max_skin_fraction);
   }
 
   /// Makes the list valid for `points` and `cutoff` (m), rebuilding only when needed (see the
@@ -82,7 +119,7 @@ class VerletList {
   /// Cutoff of the latest build() call (m); 0 before the first.
   [[nodiscard]] double cutoff() const noexcept { return cutoff_; }
   /// Radius the stored candidates were gathered with (m).
-  [[nodiscard]] double list_radius() const noexcept { return list_radius_; }
+  [[nodiscard]] double list_radius() const noexcept { return reference_.radius(); }
   [[nodiscard]] std::size_t size() const noexcept { return reference_.size(); }
   /// Candidate pairs stored (within list_radius() at the last rebuild).
   [[nodiscard]] std::size_t candidate_pairs() const noexcept { return columns_.size(); }
@@ -91,41 +128,24 @@ class VerletList {
   [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
 
  private:
-  [[nodiscard]] bool still_valid(std::span<const Vec2> points, double cutoff) const;
   void rebuild(std::span<const Vec2> points, double cutoff);
 
   double skin_fraction_ = default_skin_fraction;
   double cutoff_ = 0.0;
   double cutoff2_ = 0.0;
-  double list_radius_ = 0.0;
   std::size_t rebuilds_ = 0;
   std::size_t builds_ = 0;
-  bool built_ = false;
   CellList grid_;
-  std::vector<Vec2> reference_;             // positions at the last rebuild
+  detail::VerletReference reference_;       // positions and radius of the last rebuild
   std::vector<int> row_start_;              // row i: columns_[row_start_[i] .. row_start_[i+1])
   std::vector<int> columns_;                // j > i, ascending within a row
   std::vector<int> next_;                     // scratch: fill position of each row
 };
 
-inline bool VerletList::still_valid(std::span<const Vec2> points, double cutoff) const {
-  if (!built_ || points.size() != reference_.size()) return false;
-  const double slack = list_radius_ - cutoff;  // room for 2 d_max
-  if (!(slack >= 0.0)) return false;
-  const double limit2 = 0.25 * slack * slack;  // d_max^2 <= (slack / 2)^2
-  const Vec2* p = points.data();
-  const Vec2* r = reference_.data();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    // A NaN fails the comparison and forces a rebuild, whose CellList reports it.
-    if (!((p[i] - r[i]).squaredNorm() <= limit2)) return false;
-  }
-  return true;
-}
-
 inline void VerletList::build(std::span<const Vec2> points, double cutoff) {
   detail::check_neighbor_build_input(points.size(), cutoff);
   ++builds_;
-  if (still_valid(points, cutoff)) {
+  if (reference_.still_valid(points, cutoff)) {
     cutoff_ = cutoff;
     cutoff2_ = cutoff * cutoff;
     return;
@@ -151,11 +171,9 @@ inline void VerletList::rebuild(std::span<const Vec2> points, double cutoff) {
   for (std::size_t i = 0; i < n; ++i) {
     std::sort(columns_.begin() + row_start_[i], columns_.begin() + row_start_[i + 1]);
   }
-  reference_.assign(points.begin(), points.end());
+  reference_.remember(points, radius);
   cutoff_ = cutoff;
   cutoff2_ = cutoff * cutoff;
-  list_radius_ = radius;
-  built_ = true;
   ++rebuilds_;
 }
 
@@ -180,7 +198,7 @@ void VerletList::for_each_pair(std::span<const Vec2> points, F&& f) const {
 template <class F>
 void VerletList::for_each_neighbor(std::span<const Vec2> points, const Vec2& q, F&& f) const {
   TURGOR_ASSERT(points.size() == reference_.size());
-  if (!built_) return;
+  if (!reference_.built()) return;
   const double c2 = cutoff2_;
   grid_.for_each_neighbor(points, q, [&](int j, const Vec2& x_qj, double r2) {
     if (r2 < c2) f(j, x_qj, r2);
@@ -188,5 +206,100 @@ void VerletList::for_each_neighbor(std::span<const Vec2> points, const Vec2& q, 
 }
 
 static_assert(NeighborSearch<VerletList>);
+
+/// The gather form of the Verlet list, for loops in which each particle sums over its own
+/// neighbours (and so can run in parallel with nothing scattered): for each of the first
+/// `queries` points, every other point within the list radius at the last rebuild, in
+/// ascending index. Validity and rebuild rule as VerletList's. A rebuild runs in parallel over
+/// the query points under OpenMP; the rows it produces do not depend on the thread count.
+/// Memory: 4 bytes per stored neighbour (each pair twice), 4 per query point, plus the
+/// rebuild positions and the CellList.
+class GatherVerletList {
+ public:
+  GatherVerletList() = default;
+  /// Throws ParameterError naming "skin_fraction" unless 0 <= skin_fraction <= 2.
+  explicit GatherVerletList(double skin_fraction) : skin_fraction_(skin_fraction) {
+    detail::check_skin_fraction(skin_fraction, VerletList::max_skin_fraction);
+  }
+
+  /// Makes the rows valid for `points`, rows for points [0, queries), and `cutoff` (m),
+  /// rebuilding only when needed. Errors as VerletList::build; also ParameterError naming
+  /// "queries" unless queries <= points.size().
+  void build(std::span<const Vec2> points, std::size_t queries, double cutoff) {
+    detail::check_neighbor_build_input(points.size(), cutoff);
+    if (queries > points.size())
+      throw ParameterError("queries", static_cast<double>(queries),
+                           "[0, " + std::to_string(points.size()) + "]");
+    ++builds_;
+    if (queries == queries_ && reference_.still_valid(points, cutoff)) {
+      cutoff2_ = cutoff * cutoff;
+      return;
+    }
+    const double radius = cutoff * (1.0 + skin_fraction_);
+    grid_.build(points, radius);  // a throw leaves everything as it was
+    const auto nq = static_cast<std::ptrdiff_t>(queries);
+    row_start_.assign(queries + 1, 0);
+    int* start = row_start_.data();
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::ptrdiff_t s = 0; s < nq; ++s) {
+      int count = 0;
+      grid_.for_each_neighbor(points, points[static_cast<std::size_t>(s)], [&](int j, const Vec2&, double) {
+        if (j != static_cast<int>(s)) ++count;
+      });
+      start[s + 1] = count;
+    }
+    for (std::size_t i = 1; i <= queries; ++i) start[i] += start[i - 1];
+    columns_.resize(static_cast<std::size_t>(start[queries]));
+    int* col = columns_.data();
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::ptrdiff_t s = 0; s < nq; ++s) {
+      int k = start[s];
+      grid_.for_each_neighbor(points, points[static_cast<std::size_t>(s)], [&](int j, const Vec2&, double) {
+        if (j != static_cast<int>(s)) col[k++] = j;
+      });
+      std::sort(col + start[s], col + start[s + 1]);
+    }
+    reference_.remember(points, radius);
+    queries_ = queries;
+    cutoff2_ = cutoff * cutoff;
+    ++rebuilds_;
+  }
+
+  /// f(int j, const Vec2& x_ij, double r2) for every point j != i with
+  /// r2 = |x_i - x_j|^2 < cutoff^2, in ascending j; i < queries of the latest build().
+  template <class F>
+  void for_each_neighbor_of(std::span<const Vec2> points, std::size_t i, F&& f) const {
+    TURGOR_ASSERT(points.size() == reference_.size() && i < queries_);
+    const Vec2 xi = points[i];
+    const Vec2* p = points.data();
+    const int* col = columns_.data();
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const int j = col[k];
+      const Vec2 x_ij = xi - p[j];
+      const double r2 = x_ij.squaredNorm();
+      if (r2 < cutoff2_) f(j, x_ij, r2);
+    }
+  }
+
+  [[nodiscard]] double skin_fraction() const noexcept { return skin_fraction_; }
+  [[nodiscard]] std::size_t rebuilds() const noexcept { return rebuilds_; }
+  [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
+  [[nodiscard]] std::size_t stored_neighbors() const noexcept { return columns_.size(); }
+
+ private:
+  double skin_fraction_ = VerletList::default_skin_fraction;
+  double cutoff2_ = 0.0;
+  std::size_t queries_ = 0;
+  std::size_t rebuilds_ = 0;
+  std::size_t builds_ = 0;
+  CellList grid_;
+  detail::VerletReference reference_;
+  std::vector<int> row_start_;
+  std::vector<int> columns_;
+};
 
 }  // namespace turgor
