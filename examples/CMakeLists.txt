@@ -5,15 +5,32 @@ if(NOT TARGET turgor::scene)
                       "libtomlplusplus-dev, scripts/install-deps.sh); or pass -DTURGOR_BUILD_EXAMPLES=OFF")
 endif()
 
-add_executable(single_cell single_cell/main.cpp)
-target_link_libraries(single_cell PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
-turgor_set_warnings(single_cell)
-target_compile_definitions(single_cell PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# One example program: examples/<name>/main.cpp, with the scripts folder it calls for figures.
+function(turgor_add_example name)
+  add_executable(${name} ${name}/main.cpp)
+  target_link_libraries(${name} PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
+  turgor_set_warnings(${name})
+  target_compile_definitions(${name} PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+endfunction()
 
-add_executable(case_hardening_study case_hardening_study/main.cpp)
-target_link_libraries(case_hardening_study PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
-turgor_set_warnings(case_hardening_study)
-target_compile_definitions(case_hardening_study PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# A shell test of an example program: bash SCRIPT EXE SCRATCH_DIR, one OpenMP thread.
+function(turgor_add_script_test name script example)
+  if(TURGOR_BUILD_TESTS)
+    add_test(NAME ${name}
+      COMMAND bash ${PROJECT_SOURCE_DIR}/${script} $<TARGET_FILE:${example}>
+        ${CMAKE_CURRENT_BINARY_DIR}/${name}_scratch)
+    set_tests_properties(${name} PROPERTIES LABELS "physics" TIMEOUT 600
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  endif()
+endfunction()
+
+turgor_add_example(single_cell)
+turgor_add_example(case_hardening_study)
+# The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs
+# them coarse).
+turgor_add_example(extremes)
+# What each numerical setting costs and buys (README "Speed and accuracy").
+turgor_add_example(speed_accuracy)
 
 # Scene files through the program: --print-scene round trip, option overrides, refused files.
 if(TURGOR_BUILD_TESTS)
@@ -26,29 +43,6 @@ endif()
 
 # The study interrupted by SIGINT keeps its finished states and --resume completes it with the
 # same output as an uninterrupted run (tests/study/resume.sh).
-if(TURGOR_BUILD_TESTS)
-  add_test(NAME study_interrupt_resume
-    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/study/resume.sh $<TARGET_FILE:case_hardening_study>
-      ${CMAKE_CURRENT_BINARY_DIR}/resume_scratch)
-  set_tests_properties(study_interrupt_resume PROPERTIES LABELS "physics" TIMEOUT 600
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
-endif()
-
-# The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs
-# them coarse).
-add_executable(extremes extremes/main.cpp)
-target_link_libraries(extremes PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
-turgor_set_warnings(extremes)
-
-# What each numerical setting costs and buys (README "Speed and accuracy").
-add_executable(speed_accuracy speed_accuracy/main.cpp)
-target_link_libraries(speed_accuracy PRIVATE turgor::turgor turgor::scene CLI11::CLI11)
-turgor_set_warnings(speed_accuracy)
-target_compile_definitions(speed_accuracy PRIVATE TURGOR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
-if(TURGOR_BUILD_TESTS)
-  add_test(NAME speed_accuracy_smoke
-    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/speed_accuracy/smoke.sh $<TARGET_FILE:speed_accuracy>
-      ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_scratch)
-  set_tests_properties(speed_accuracy_smoke PROPERTIES LABELS "physics" TIMEOUT 300
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
-endif()
+turgor_add_script_test(study_interrupt_resume tests/study/resume.sh case_hardening_study)
+# speed_accuracy end to end at a tiny resolution (tests/speed_accuracy/smoke.sh).
+turgor_add_script_test(speed_accuracy_smoke tests/speed_accuracy/smoke.sh speed_accuracy)

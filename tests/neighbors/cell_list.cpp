@@ -18,6 +18,7 @@
 
 #include "turgor/core/error.hpp"
 #include "turgor/neighbors/brute_force.hpp"
+#include "../support/pair_record.hpp"
 
 // Count every heap allocation in this test executable, to check that a warm rebuild and the
 // queries allocate nothing. (Array forms and the sized delete forward to these by default.)
@@ -38,17 +39,8 @@ using turgor::BruteForceNeighbors;
 using turgor::CellList;
 using turgor::Vec2;
 
-struct PairRecord {
-  int i;
-  int j;
-  double dx;
-  double dy;
-  double r2;
-  bool operator==(const PairRecord&) const = default;
-};
-bool by_index(const PairRecord& a, const PairRecord& b) {
-  return a.i != b.i ? a.i < b.i : a.j < b.j;
-}
+using turgor::test::by_index;
+using turgor::test::PairRecord;
 
 struct NeighborRecord {
   int j;

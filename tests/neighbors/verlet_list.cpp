@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/pair_record.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/neighbors/brute_force.hpp"
 #include "turgor/turgor.hpp"
@@ -19,23 +20,8 @@ namespace {
 using turgor::BruteForceNeighbors;
 using turgor::Vec2;
 using turgor::VerletList;
-
-struct PairRecord {
-  int i;
-  int j;
-  double dx;
-  double dy;
-  double r2;
-  bool operator==(const PairRecord&) const = default;
-};
-
-// Records in visiting order: both searches must give the same sequence, not just the same set.
-template <class Search>
-std::vector<PairRecord> pairs_in_order(const Search& s, const std::vector<Vec2>& p) {
-  std::vector<PairRecord> out;
-  s.for_each_pair(p, [&](int i, int j, const Vec2& x, double r2) { out.push_back({i, j, x.x(), x.y(), r2}); });
-  return out;
-}
+using turgor::test::PairRecord;
+using turgor::test::pairs_in_order;
 
 std::vector<PairRecord> brute_pairs(const std::vector<Vec2>& p, double cutoff) {
   BruteForceNeighbors b;
