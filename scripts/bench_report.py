@@ -53,6 +53,12 @@ def slope(xs, ys):
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx
 
 
+def arg_of(name):
+    """The resolution argument of a cell_step row: cell_step/<what>/<wall>[/real_time]."""
+    parts = [p for p in name.split("/") if p not in ("real_time",) and not p.endswith("_median")]
+    return parts[2] if len(parts) > 2 else None
+
+
 def verdict(ok):
     return "met" if ok else "MISSED"
 
@@ -121,14 +127,16 @@ def main():
             b["name"], ratio, TARGET_TISSUE_RATIO, verdict(ratio <= TARGET_TISSUE_RATIO)))
 
     cell = {r["name"]: r for r in rows if r["name"].startswith("cell_step/")}
-    full = next((r for n, r in cell.items() if n.startswith("cell_step/full/96")), None)
+    full = {arg_of(n): r for n, r in cell.items() if n.startswith("cell_step/full/")}
     if full:
-        print("\ncell_step, time saved against the full step (wall, cpu)")
+        print("\ncell_step, time saved against the full step of the same resolution (wall, cpu);")
+        print("  negative: slower. (skin:X and the full step are the same code at skin 0.10 = default.)")
         for n, r in cell.items():
-            if n.startswith("cell_step/full"):
+            base = full.get(arg_of(n))
+            if n.startswith("cell_step/full") or base is None:
                 continue
             print("  %-44s %+6.1f %%  %+6.1f %%" % (
-                n, 100 * (1 - r["real_ns"] / full["real_ns"]), 100 * (1 - r["cpu_ns"] / full["cpu_ns"])))
+                n, 100 * (1 - r["real_ns"] / base["real_ns"]), 100 * (1 - r["cpu_ns"] / base["cpu_ns"])))
 
     nb = [r for r in rows if r["name"].startswith("neighbors/")]
     if nb:

@@ -20,7 +20,8 @@
 //   speed_accuracy [--out DIR] [--cases cell,tissue] [--settings resolution,kernel,...]
 //                  [--cell-base 96] [--tissue-base 96] [--max-steps N]
 // Exit status 0 when every run converged, 2 when one did not (its row is still written,
-// converged = false), 1 on bad input, 130 on SIGINT/SIGTERM (finished rows kept).
+// converged = false, outcome = step_cap or unstable: a guard stopped it, no metrics), 1 on bad
+// input, 130 on SIGINT/SIGTERM (finished rows kept).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -118,6 +119,7 @@ struct Outcome {
   double a = 0.0, p = 0.0, r = 0.0, solidity = 0.0;
   bool converged = true;
   bool interrupted = false;
+  std::string failure;  // an InstabilityError's message: the run stopped, no metrics
 };
 
 std::atomic<int> g_signal{0};
@@ -256,22 +258,28 @@ struct Row {
 void write_csv(const std::vector<Row>& rows, const fs::path& path) {
   turgor::io::CsvTable table({"case", "setting", "value", "wall_s", "steps", "A_A0", "P_P0", "R_R0",
                               "solidity", "err_A", "err_P", "err_R", "err_solidity", "converged",
-                              "wall_particles"});
+                              "wall_particles", "outcome"});
   for (const Row& r : rows) {
     // The reference of the row's case, when it has run (it runs last).
     const Row* ref = nullptr;
     for (const Row& q : rows)
       if (q.case_name == r.case_name && q.point.setting == "reference") ref = &q;
     const auto err = [&](double v, double rv) -> std::optional<double> {
-      if (ref == nullptr) return std::nullopt;
+      if (ref == nullptr || !std::isfinite(v) || !std::isfinite(rv)) return std::nullopt;
       return std::abs(v - rv);
     };
+    const auto value = [](double v) -> std::optional<double> {
+      if (!std::isfinite(v)) return std::nullopt;
+      return v;
+    };
     const Outcome& o = r.outcome;
-    table.add_row({r.case_name, r.point.setting, r.point.value, o.wall_s, o.steps, o.a, o.p, o.r,
-                   o.solidity, err(o.a, ref ? ref->outcome.a : 0.0),
+    const std::string outcome =
+        !o.failure.empty() ? "unstable" : (o.converged ? "equilibrium" : "step_cap");
+    table.add_row({r.case_name, r.point.setting, r.point.value, o.wall_s, o.steps, value(o.a),
+                   value(o.p), value(o.r), value(o.solidity), err(o.a, ref ? ref->outcome.a : 0.0),
                    err(o.p, ref ? ref->outcome.p : 0.0), err(o.r, ref ? ref->outcome.r : 0.0),
                    err(o.solidity, ref ? ref->outcome.solidity : 0.0), o.converged,
-                   r.point.config.wall_particles});
+                   r.point.config.wall_particles, outcome});
   }
   table.write(path);
 }
@@ -369,8 +377,18 @@ int main(int argc, char** argv) {
                          p.dt * 1e9, p.area_drift, p.kinetic_energy);
         };
         const auto t0 = std::chrono::steady_clock::now();
-        Outcome o = case_name == "cell" ? run_with_kernel<CellRun>(pt.config, max_steps, stop, observer)
-                                        : run_with_kernel<TissueRun>(pt.config, max_steps, stop, observer);
+        Outcome o;
+        try {
+          o = case_name == "cell" ? run_with_kernel<CellRun>(pt.config, max_steps, stop, observer)
+                                  : run_with_kernel<TissueRun>(pt.config, max_steps, stop, observer);
+        } catch (const turgor::InstabilityError& e) {
+          // A setting that cannot run is a result too: its row says so, the sweep goes on.
+          o = Outcome{};
+          o.converged = false;
+          o.failure = e.what();
+          o.a = o.p = o.r = o.solidity = std::nan("");
+          std::fprintf(stderr, "    UNSTABLE: %s\n", e.what());
+        }
         o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (o.interrupted) {
           write_csv(rows, out / "speed_accuracy.csv");
@@ -379,8 +397,9 @@ int main(int argc, char** argv) {
           return 130;
         }
         all_converged = all_converged && o.converged;
-        std::fprintf(stderr, "    %.1f s, %zu steps, A/A0 %.5f, P/P0 %.5f, R/R0 %.5f, solidity %.5f%s\n",
-                     o.wall_s, o.steps, o.a, o.p, o.r, o.solidity, o.converged ? "" : " (NOT converged)");
+        if (o.failure.empty())
+          std::fprintf(stderr, "    %.1f s, %zu steps, A/A0 %.5f, P/P0 %.5f, R/R0 %.5f, solidity %.5f%s\n",
+                       o.wall_s, o.steps, o.a, o.p, o.r, o.solidity, o.converged ? "" : " (NOT converged)");
         rows.push_back({case_name, pt, o});
         write_csv(rows, out / "speed_accuracy.csv");
       }

@@ -16,7 +16,7 @@ csv="$work/run/speed_accuracy.csv"
 expected='case,setting,value,wall_s,steps,A_A0,P_P0,R_R0,solidity,err_A,err_P,err_R,err_solidity'
 head -1 "$csv" | grep -q "^$expected" || fail "header: $(head -1 "$csv")"
 [ "$(wc -l < "$csv")" -eq 4 ] || fail "expected 3 rows (baseline, continuation off, reference)"
-grep -q '^cell,reference,all,.*,0,0,0,0,true,48$' "$csv" || fail "reference row: $(grep reference "$csv")"
+grep -q '^cell,reference,all,.*,0,0,0,0,true,48,equilibrium$' "$csv" || fail "reference row: $(grep reference "$csv")"
 # Every non-reference row carries four errors, not all zero (the runs differ from the reference).
 awk -F, 'NR > 1 && $2 != "reference" { if ($10 == "" || $13 == "" || ($10 + $11 + $12 + $13) == 0) bad = 1 }
          END { exit bad }' "$csv" || fail "a row without errors"

@@ -643,12 +643,14 @@ void BasicCell<Policies>::compute_rates() {
 template <class Policies>
 TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   TimeStepLimits t;
-  double rho_max = 0.0, v2_max = 0.0, m_f_min = INFINITY;
+  double rho_max = 0.0, v2_max = 0.0, m_f_min = INFINITY, a2_max = 0.0;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
     rho_max = std::max(rho_max, fluid_.density[i]);
     v2_max = std::max(v2_max, fluid_.velocity[i].squaredNorm());
     m_f_min = std::min(m_f_min, fluid_.mass[i]);
+    a2_max = std::max(a2_max, fluid_.acceleration[i].squaredNorm());
   }
+  if (a2_max > 0.0) t.force = TimeStepLimits::force_factor * std::sqrt(h_ / std::sqrt(a2_max));
   const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
   t.acoustic = TimeStepLimits::cfl * h_ / (c + std::sqrt(v2_max));
   if (params_.viscosity > 0.0)

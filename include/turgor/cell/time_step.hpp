@@ -9,6 +9,12 @@
 ///                                    sides of a particle is m_w/(2 gamma); the trial cell
 ///                                    needed the extra factor 1/2: trial-cell.md §4.2)
 ///   contact      0.3 sqrt(m / k_LJ)  k_LJ the LJ stiffness at 0.9 r0, m the lighter particle
+///   force        0.25 sqrt(h / |a|_max) over the fluid particles (Monaghan's force condition):
+///                from rest a particle moves at most h/32 in one step. It matters where a
+///                fluid particle starts deep inside the wall's LJ range: the lattice rule
+///                keeps fluid 0.2 dx from the hexagon's edges while r0 = 0.5 dx, and at 192
+///                wall particles the closest sits at 0.21 dx, where the contact force is 11x
+///                the 96-particle start's and the first steps at the other limits blew up.
 ///   osmosis      1 / lambda, lambda = A_c L_p rho_max^2 c^2 / (n_f m_min): the rate at which
 ///                A.18 pulls a particle's pressure toward -Pi. Linearised, dm_i/dt =
 ///                -(A_c L_p rho_i / n_f)(P_i + Pi) adds (rho_i / m_i) dm_i/dt to d rho_i/dt
@@ -35,6 +41,8 @@ struct TimeStepLimits {
   double dashpot = std::numeric_limits<double>::infinity();      ///< [s]
   double contact = std::numeric_limits<double>::infinity();      ///< [s]
   double osmosis = std::numeric_limits<double>::infinity();      ///< [s]
+  double force = std::numeric_limits<double>::infinity();        ///< [s]
+  static constexpr double force_factor = 0.25;
 
   /// Each limit becomes the smaller of its own and `o`'s (a tissue's limits over its cells).
   void take_smaller(const TimeStepLimits& o) noexcept {
@@ -44,11 +52,12 @@ struct TimeStepLimits {
     dashpot = std::min(dashpot, o.dashpot);
     contact = std::min(contact, o.contact);
     osmosis = std::min(osmosis, o.osmosis);
+    force = std::min(force, o.force);
   }
 
   /// The smallest limit [s].
   [[nodiscard]] double stable() const noexcept {
-    return std::min({acoustic, viscous, wall_spring, dashpot, contact, osmosis});
+    return std::min({acoustic, viscous, wall_spring, dashpot, contact, osmosis, force});
   }
   /// Name of the term that sets the stable step.
   [[nodiscard]] std::string_view limiting() const noexcept {
@@ -58,6 +67,7 @@ struct TimeStepLimits {
     if (s == acoustic) return "acoustic";
     if (s == contact) return "contact";
     if (s == osmosis) return "osmosis";
+    if (s == force) return "force";
     return "viscous";
   }
 };

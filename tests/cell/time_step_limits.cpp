@@ -1,8 +1,9 @@
-// The osmosis time-step limit (time_step.hpp): its derived rate lambda is checked against the
+// The osmosis and force time-step limits (time_step.hpp). The osmosis rate lambda is checked against the
 // explicit update's stability bound lambda dt < 2 — stable at the limit (lambda dt = 1),
 // unstable at 3x it — in a cell whose permeability is raised until osmosis sets dt.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -89,4 +90,28 @@ TEST_CASE("osmosis limit: the derived rate is sharp — the pressure mode turns 
   };
   CHECK(density_error_at(1.9) < 1e-5);
   CHECK(density_error_at(2.2) > 1e-3);
+}
+
+TEST_CASE("force limit: 0.25 sqrt(h / |a|max) of the fluid, finite from the first step") {
+  const turgor::Cell cell = permeable_cell(1.0);
+  double a_max = 0.0;
+  for (const turgor::Vec2& a : cell.fluid().acceleration) a_max = std::max(a_max, a.norm());
+  REQUIRE(a_max > 0.0);  // the lattice start is not in balance
+  CHECK(cell.time_step_limits().force ==
+        doctest::Approx(0.25 * std::sqrt(cell.smoothing_length() / a_max)).epsilon(1e-12));
+}
+
+TEST_CASE("force limit: the 192-particle apple cell starts at the stable dt (it blew up without it)") {
+  // The lattice rule leaves a fluid particle 0.21 dx from the wall at 192 wall particles, deep
+  // in the LJ range (r0 = 0.5 dx): without the force limit the first 10 steps at the stable dt
+  // compressed it to |rho/rho0 - 1| = 0.41 and the density guard stopped the run.
+  turgor::Cell cell(turgor::materials::apple(192));
+  CHECK(cell.time_step_limits().limiting() == std::string("force"));
+  turgor::RelaxationSettings s;
+  s.max_steps = 300;
+  s.max_dt_reductions = 0;
+  // The start is still a violent transient (density error about 0.11 at step 300, settling
+  // later: the same cell relaxes through X/X0 = 0.3); what must hold is that no guard fires.
+  CHECK_THROWS_AS(turgor::relax(cell, s), turgor::ConvergenceError);
+  CHECK(cell.density_error() < s.max_density_error);
 }
