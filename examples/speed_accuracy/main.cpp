@@ -13,7 +13,8 @@
 //   continuation    on (through 0.8, 0.6, 0.4 to 0.3, as the study) / off (straight to 0.3)
 //   wall_inertia    x1 (baseline) / x4 (the wall-mass-scaling lever)
 // Every row is measured against one reference run per case: finest resolution, smallest
-// dt_factor, largest K, tightest tolerance, quartic kernel, every lever off.
+// dt_factor, largest K, tightest tolerance, quartic kernel, every lever off (the tissue's
+// keeps continuation and kinetic damping: see sweep()).
 //
 // Writes DIR/speed_accuracy.csv (one row per case x setting, rewritten after each run) and,
 // through scripts/plot_speed_accuracy.py (matplotlib), DIR/pareto.png.
@@ -68,8 +69,12 @@ struct Point {
   Config config;
 };
 
-/// The baseline and one-at-a-time variations around it, then the reference.
-std::vector<Point> sweep(int base, const std::set<std::string>& settings) {
+/// The baseline and one-at-a-time variations around it, then the reference. The tissue's
+/// reference keeps continuation and kinetic damping on: taken straight from fresh to 0.3 at
+/// its settings, fluid escaped the centre cell's wall (escape guard, step 7,100 of the dried
+/// state), and without kinetic damping the tissue's slow fluid sloshing holds KE/E_ref near
+/// 1e-6, ten times the reference's tolerance (docs/speed_accuracy.md).
+std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool tissue) {
   const Config b{.wall_particles = base};
   std::vector<Point> pts{{"baseline", "paper", b}};
   const auto add = [&](const std::string& s, const std::string& v, auto&& change) {
@@ -100,8 +105,8 @@ std::vector<Point> sweep(int base, const std::set<std::string>& settings) {
                                             .dt_factor = 0.5,
                                             .k_scale = 2.0,
                                             .tolerance_scale = 0.1,
-                                            .kinetic_damping = false,
-                                            .continuation = false,
+                                            .kinetic_damping = tissue,
+                                            .continuation = tissue,
                                             .wall_inertia = 1.0}});
   return pts;
 }
@@ -360,7 +365,7 @@ int main(int argc, char** argv) {
     std::size_t total = 0, done = 0;
     std::vector<std::pair<std::string, std::vector<Point>>> plan;
     for (const std::string& c : cases) {
-      plan.emplace_back(c, sweep(c == "cell" ? cell_base : tissue_base, chosen));
+      plan.emplace_back(c, sweep(c == "cell" ? cell_base : tissue_base, chosen, c == "tissue"));
       total += plan.back().second.size();
     }
     bool all_converged = true;
