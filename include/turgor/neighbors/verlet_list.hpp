@@ -74,6 +74,38 @@ class VerletReference {
   bool built_ = false;
 };
 
+/// Neighbour rows in compressed form: row i is columns[start[i] .. start[i+1]), ascending.
+/// Both Verlet lists fill it in two passes (count into start[i + 1], then write) and read it
+/// through visit_row.
+struct CompressedRows {
+  std::vector<int> start;
+  std::vector<int> columns;
+
+  /// Zeroes the counts of `rows` rows; a first pass adds row i's count to start[i + 1].
+  void begin_counting(std::size_t rows) { start.assign(rows + 1, 0); }
+  /// Turns the counts into row starts and sizes the columns; returns the column array.
+  int* end_counting() {
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    columns.resize(static_cast<std::size_t>(start.back()));
+    return columns.data();
+  }
+  void sort_row(std::size_t i) {
+    std::sort(columns.begin() + start[i], columns.begin() + start[i + 1]);
+  }
+  /// f(j, x_ij, r2) for each stored j of row i with r2 = |x_i - x_j|^2 < cutoff2.
+  template <class F>
+  void visit_row(const Vec2* p, std::size_t i, double cutoff2, F& f) const {
+    const Vec2 xi = p[i];
+    const int* col = columns.data();
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      const int j = col[k];
+      const Vec2 x_ij = xi - p[j];
+      const double r2 = x_ij.squaredNorm();
+      if (r2 < cutoff2) f(j, x_ij, r2);
+    }
+  }
+};
+
 inline void check_skin_fraction(double skin_fraction, double max_skin_fraction) {
   if (!(skin_fraction >= 0.0 && skin_fraction <= max_skin_fraction)) {
     throw ParameterError("skin_fraction", skin_fraction, "[0, " + std::to_string(max_skin_fraction) + "]");
@@ -122,7 +154,7 @@ class VerletList {
   [[nodiscard]] double list_radius() const noexcept { return reference_.radius(); }
   [[nodiscard]] std::size_t size() const noexcept { return reference_.size(); }
   /// Candidate pairs stored (within list_radius() at the last rebuild).
-  [[nodiscard]] std::size_t candidate_pairs() const noexcept { return columns_.size(); }
+  [[nodiscard]] std::size_t candidate_pairs() const noexcept { return rows_.columns.size(); }
   /// Rebuilds so far and build() calls so far: their ratio is the reuse the skin buys.
   [[nodiscard]] std::size_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
@@ -137,9 +169,8 @@ class VerletList {
   std::size_t builds_ = 0;
   CellList grid_;
   detail::VerletReference reference_;       // positions and radius of the last rebuild
-  std::vector<int> row_start_;              // row i: columns_[row_start_[i] .. row_start_[i+1])
-  std::vector<int> columns_;                // j > i, ascending within a row
-  std::vector<int> next_;                     // scratch: fill position of each row
+  detail::CompressedRows rows_;             // row i: the candidates j > i
+  std::vector<int> next_;                   // scratch: fill position of each row
 };
 
 inline void VerletList::build(std::span<const Vec2> points, double cutoff) {
@@ -159,18 +190,14 @@ inline void VerletList::rebuild(std::span<const Vec2> points, double cutoff) {
   const std::size_t n = points.size();
   // Two passes over the grid (count, then fill) instead of a pair buffer: a rebuild is rare
   // (every 70-700 steps in a relaxing cell), memory is not.
-  row_start_.assign(n + 1, 0);
-  int* start = row_start_.data();
+  rows_.begin_counting(n);
+  int* start = rows_.start.data();
   grid_.for_each_pair(points, [start](int i, int, const Vec2&, double) { ++start[i + 1]; });
-  for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
-  columns_.resize(static_cast<std::size_t>(start[n]));
-  next_.assign(row_start_.begin(), row_start_.end() - 1);
+  int* col = rows_.end_counting();
+  next_.assign(rows_.start.begin(), rows_.start.end() - 1);
   int* next = next_.data();
-  int* col = columns_.data();
   grid_.for_each_pair(points, [next, col](int i, int j, const Vec2&, double) { col[next[i]++] = j; });
-  for (std::size_t i = 0; i < n; ++i) {
-    std::sort(columns_.begin() + row_start_[i], columns_.begin() + row_start_[i + 1]);
-  }
+  for (std::size_t i = 0; i < n; ++i) rows_.sort_row(i);
   reference_.remember(points, radius);
   cutoff_ = cutoff;
   cutoff2_ = cutoff * cutoff;
@@ -180,18 +207,11 @@ inline void VerletList::rebuild(std::span<const Vec2> points, double cutoff) {
 template <class F>
 void VerletList::for_each_pair(std::span<const Vec2> points, F&& f) const {
   TURGOR_ASSERT(points.size() == reference_.size());
-  const Vec2* p = points.data();
-  const int* start = row_start_.data();
-  const int* col = columns_.data();
-  const int n = static_cast<int>(reference_.size());
-  for (int i = 0; i < n; ++i) {
-    const Vec2 xi = p[i];
-    for (int k = start[i]; k < start[i + 1]; ++k) {
-      const int j = col[k];
-      const Vec2 x_ij = xi - p[j];
-      const double r2 = x_ij.squaredNorm();
-      if (r2 < cutoff2_) f(i, j, x_ij, r2);
-    }
+  const std::size_t n = reference_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ii = static_cast<int>(i);
+    const auto on_pair = [&](int j, const Vec2& x_ij, double r2) { f(ii, j, x_ij, r2); };
+    rows_.visit_row(points.data(), i, cutoff2_, on_pair);
   }
 }
 
@@ -238,8 +258,8 @@ class GatherVerletList {
     const double radius = cutoff * (1.0 + skin_fraction_);
     grid_.build(points, radius);  // a throw leaves everything as it was
     const auto nq = static_cast<std::ptrdiff_t>(queries);
-    row_start_.assign(queries + 1, 0);
-    int* start = row_start_.data();
+    rows_.begin_counting(queries);
+    int* start = rows_.start.data();
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -250,9 +270,7 @@ class GatherVerletList {
       });
       start[s + 1] = count;
     }
-    for (std::size_t i = 1; i <= queries; ++i) start[i] += start[i - 1];
-    columns_.resize(static_cast<std::size_t>(start[queries]));
-    int* col = columns_.data();
+    int* col = rows_.end_counting();
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -261,7 +279,7 @@ class GatherVerletList {
       grid_.for_each_neighbor(points, points[static_cast<std::size_t>(s)], [&](int j, const Vec2&, double) {
         if (j != static_cast<int>(s)) col[k++] = j;
       });
-      std::sort(col + start[s], col + start[s + 1]);
+      rows_.sort_row(static_cast<std::size_t>(s));
     }
     reference_.remember(points, radius);
     queries_ = queries;
@@ -274,21 +292,13 @@ class GatherVerletList {
   template <class F>
   void for_each_neighbor_of(std::span<const Vec2> points, std::size_t i, F&& f) const {
     TURGOR_ASSERT(points.size() == reference_.size() && i < queries_);
-    const Vec2 xi = points[i];
-    const Vec2* p = points.data();
-    const int* col = columns_.data();
-    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-      const int j = col[k];
-      const Vec2 x_ij = xi - p[j];
-      const double r2 = x_ij.squaredNorm();
-      if (r2 < cutoff2_) f(j, x_ij, r2);
-    }
+    rows_.visit_row(points.data(), i, cutoff2_, f);
   }
 
   [[nodiscard]] double skin_fraction() const noexcept { return skin_fraction_; }
   [[nodiscard]] std::size_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
-  [[nodiscard]] std::size_t stored_neighbors() const noexcept { return columns_.size(); }
+  [[nodiscard]] std::size_t stored_neighbors() const noexcept { return rows_.columns.size(); }
 
  private:
   double skin_fraction_ = VerletList::default_skin_fraction;
@@ -298,8 +308,7 @@ class GatherVerletList {
   std::size_t builds_ = 0;
   CellList grid_;
   detail::VerletReference reference_;
-  std::vector<int> row_start_;
-  std::vector<int> columns_;
+  detail::CompressedRows rows_;  // row i: every j != i
 };
 
 }  // namespace turgor
