@@ -24,3 +24,12 @@
 #define TURGOR_ASSERT(cond) ((void)0)
 #endif
 #endif
+
+/// Placed after a lambda's parameter list (or before a function) in the hottest loops: asks
+/// GCC and Clang to inline the body into its single call site, which they otherwise decline
+/// inside very large functions such as BasicCell::compute_rates (measured: docs/performance.md).
+#if defined(__GNUC__) || defined(__clang__)
+#define TURGOR_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define TURGOR_ALWAYS_INLINE
+#endif

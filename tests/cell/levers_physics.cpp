@@ -1,6 +1,7 @@
 // Relaxation levers: each may change how fast an equilibrium is reached, never which one.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "turgor/cell/cell.hpp"
@@ -36,41 +37,58 @@ Outcome osmotic_state(double inertia_scale, double dt_factor = 1.0, std::size_t 
   const auto r = turgor::relax(c, s);
   return {c.shape().area / a0, r.steps, r.dt};
 }
-/// The reference runs, shared by the test cases (computed once).
+/// The reference runs, shared by the test cases (computed once): the same physics reached by
+/// three paths (dt x 1, 0.85, 0.7), no lever.
 const Outcome& plain_run() {
   static const Outcome o = osmotic_state(1.0);
   return o;
 }
-const Outcome& other_path_run() {  // same physics, smaller steps
-  static const Outcome o = osmotic_state(1.0, 0.7);
-  return o;
+struct PathSpread {
+  double low, high;  ///< A/A0 extremes over the plain paths
+  [[nodiscard]] double range() const { return high - low; }
+  /// Whether a lever's A/A0 is as close to the plain paths as they are to each other: inside
+  /// their envelope widened by their own range on each side (see the comment below).
+  [[nodiscard]] bool holds(double a) const { return a >= low - range() && a <= high + range(); }
+};
+const PathSpread& plain_paths() {
+  static const PathSpread s = [] {
+    const double a1 = plain_run().area_ratio;
+    const double a2 = osmotic_state(1.0, 0.85).area_ratio;
+    const double a3 = osmotic_state(1.0, 0.7).area_ratio;
+    return PathSpread{std::min({a1, a2, a3}), std::max({a1, a2, a3})};
+  }();
+  return s;
 }
 }  // namespace
 
+// Per-particle osmosis leaves a path-dependent mass distribution, so the coarse cell's
+// equilibrium area is reproducible only to a few 1e-4, and a tighter tolerance does not remove
+// it (dt x 1 and x 0.85 at a 10x tighter tolerance still differ by 2.8e-4). Measured over six
+// paths (dt x 0.5, 0.7, 0.85, 1; wall inertia x 2, x 4) A/A0 spans 0.66956-0.67012. A lever
+// therefore cannot be held closer than that spread. An earlier form of this test compared the
+// lever's shift with the distance between two paths only; it passed by 10 % and failed after
+// a change of rounding (the division-free pair terms), i.e. it measured rounding luck. With
+// three plain paths, a fourth draw from the same spread lands outside their [min, max] half
+// the time, hence the envelope widened by one range. A lever that moved the equilibrium by
+// more than about 1e-3 fails.
 TEST_CASE("wall mass scaling: a round osmotic state moves no more than another path does") {
-  const Outcome &plain = plain_run(), &other_path = other_path_run();
+  const Outcome& plain = plain_run();
+  const PathSpread& paths = plain_paths();
   const Outcome scaled = osmotic_state(4.0);
   MESSAGE("X/X0 = 0.6 osmotic, 48 wall particles: A/A0 " << plain.area_ratio << " in " << plain.steps
           << " steps of " << plain.dt * 1e9 << " ns; with 4x wall inertia " << scaled.area_ratio
           << " in " << scaled.steps << " steps of " << scaled.dt * 1e9 << " ns");
-  MESSAGE("the same state reached with dt x 0.7 instead: A/A0 " << other_path.area_ratio);
-  // Per-particle osmosis leaves a path-dependent mass distribution, so the coarse cell's
-  // equilibrium area is reproducible only to ~1e-4; the lever must stay within that spread.
-  const double spread = std::abs(other_path.area_ratio - plain.area_ratio) / plain.area_ratio;
-  const double moved = std::abs(scaled.area_ratio - plain.area_ratio) / plain.area_ratio;
-  MESSAGE("lever moved A/A0 by " << moved << "; path-to-path spread " << spread
-          << "; default area tolerance " << turgor::RelaxationSettings{}.area_drift_tolerance);
-  CHECK(moved < std::max(spread, turgor::RelaxationSettings{}.area_drift_tolerance));
+  MESSAGE("the plain paths (dt x 1, 0.85, 0.7) span A/A0 " << paths.low << " - " << paths.high);
+  CHECK(paths.holds(scaled.area_ratio));
   CHECK(scaled.dt > 1.5 * plain.dt);  // the wall set dt; its limit grew by sqrt(4)
 }
 
 TEST_CASE("kinetic damping: a round osmotic state moves no more than another path does") {
-  const Outcome &plain = plain_run(), &other_path = other_path_run();
+  const Outcome& plain = plain_run();
+  const PathSpread& paths = plain_paths();
   const Outcome damped = osmotic_state(1.0, 1.0, 10);
-  const double spread = std::abs(other_path.area_ratio - plain.area_ratio) / plain.area_ratio;
-  const double moved = std::abs(damped.area_ratio - plain.area_ratio) / plain.area_ratio;
   MESSAGE("X/X0 = 0.6 osmotic, 48 wall particles: A/A0 " << plain.area_ratio << " in " << plain.steps
           << " steps; with kinetic damping every 10 steps " << damped.area_ratio << " in " << damped.steps
-          << " steps; moved " << moved << ", path-to-path spread " << spread);
-  CHECK(moved < std::max(spread, turgor::RelaxationSettings{}.area_drift_tolerance));
+          << " steps; the plain paths span " << paths.low << " - " << paths.high);
+  CHECK(paths.holds(damped.area_ratio));
 }

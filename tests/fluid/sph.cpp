@@ -5,6 +5,7 @@
 #include "../support/approx.hpp"
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "turgor/kernels/quartic.hpp"
@@ -86,4 +87,32 @@ TEST_CASE("A.14: density rate from the 2-D rate, the height change and the mass 
   CHECK(turgor::sph::density_rate(rho, m, z, 0.0, 1e-3, 0.0) == turgor::test::approx(-rho / z * 1e-3));
   // mass inflow at fixed volume raises the density in proportion: rho/m dm/dt
   CHECK(turgor::sph::density_rate(rho, m, z, 0.0, 0.0, 1e-15) == turgor::test::approx(rho / m * 1e-15));
+}
+
+TEST_CASE("pair-loop forms: the division-free factors equal A.10 and A.11's, to a few ulps") {
+  // Random apple-like states: P around 0.2 MPa (either sign of P - P_T), rho within 30 % of
+  // rho0, Z from 1 um to 1 m, r inside the quartic support.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const turgor::QuarticKernel kernel{};
+  for (int n = 0; n < 10000; ++n) {
+    const double p_i = -2e5 + 6e5 * u(rng), p_j = -2e5 + 6e5 * u(rng);
+    const double rho_i = 700.0 + 600.0 * u(rng), rho_j = 700.0 + 600.0 * u(rng);
+    const double z = std::pow(10.0, -6.0 + 6.0 * u(rng));
+    const double mu = 0.05 * u(rng);
+    const double h = 6e-6, r = 2.0 * h * (0.01 + 0.98 * u(rng));
+    const double reference_s = turgor::sph::pressure_factor(p_i, rho_i, p_j, rho_j, z);
+    const double s = turgor::sph::pressure_factor_from_terms(turgor::sph::pressure_term(p_i, rho_i),
+                                                             turgor::sph::pressure_term(p_j, rho_j), 1.0 / z);
+    // (The sum of two terms of either sign can cancel: compare on the scale of the terms.)
+    const double s_scale = (std::abs(p_i) / (rho_i * rho_i) + std::abs(p_j) / (rho_j * rho_j)) / z;
+    CHECK(s == turgor::test::approx(reference_s).epsilon(1e-15).scale(4e-15 * s_scale));
+    const double dwdr = kernel.derivative(r, h);
+    const double reference_v = turgor::sph::viscous_factor(mu, mu, rho_i, rho_j, z, r, dwdr);
+    const double v = turgor::sph::viscous_factor_from_inverses(
+        2.0 * mu / z, 1.0 / rho_i, 1.0 / rho_j, turgor::KernelGradientFactor<turgor::QuarticKernel>(h)(r));
+    // dW/dr has a root at r = 1.8 h: there the factor itself is near zero.
+    CHECK(v == turgor::test::approx(reference_v).epsilon(1e-13).scale(1e-13 * std::abs(2.0 * mu / z / (rho_i * rho_j)) *
+                                                                  kernel.value(0.0, h) / (h * h)));
+  }
 }

@@ -138,3 +138,28 @@ TEST_CASE("SmoothingKernel: generic code runs on every kernel") {
   CHECK(std::string_view(turgor::CubicSplineKernel::name) == "cubic_spline");
   CHECK(std::string_view(turgor::WendlandC2Kernel::name) == "wendland_c2");
 }
+
+namespace kernel_concept_fixtures {
+// A kernel without scaled_gradient_factor: dW/dr = -3 r / h^3 (a paraboloid's slope).
+struct ParaboloidSlope {
+  static constexpr double support_radius = 1.0;
+  static constexpr const char* name = "paraboloid_slope";
+  double value(double, double) const noexcept { return 0.0; }
+  double derivative(double r, double h) const noexcept { return -3.0 * r / (h * h * h); }
+  Vec2 gradient(const Vec2& x, double r, double h) const noexcept {
+    return r > 0.0 ? Vec2((derivative(r, h) / r) * x) : Vec2::Zero();
+  }
+};
+static_assert(turgor::SmoothingKernel<ParaboloidSlope>);
+static_assert(!turgor::HasScaledGradientFactor<ParaboloidSlope>);
+static_assert(turgor::HasScaledGradientFactor<turgor::QuarticKernel>);
+static_assert(turgor::HasScaledGradientFactor<turgor::CubicSplineKernel>);
+static_assert(turgor::HasScaledGradientFactor<turgor::WendlandC2Kernel>);
+}  // namespace kernel_concept_fixtures
+
+TEST_CASE("KernelGradientFactor falls back to derivative / r for a kernel without the scaled form") {
+  const turgor::KernelGradientFactor<kernel_concept_fixtures::ParaboloidSlope> factor(0.5);
+  CHECK(factor(0.25) == turgor::test::approx(-3.0 / 0.125));
+  CHECK(factor(0.0) == 0.0);  // the fallback cannot take the limit; r = 0 is never asked for
+  CHECK(factor.smoothing_length() == 0.5);
+}

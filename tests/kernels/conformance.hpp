@@ -152,6 +152,30 @@ TEST_CASE_TEMPLATE_DEFINE("smoothing kernel conformance", K, kernel_conformance)
     }
   }
 
+  SUBCASE("KernelGradientFactor equals derivative / r and is finite at r = 0") {
+    for (const double h : {2.5e-6, 1.0e-3, 1.0, 4.0}) {
+      INFO("h = " << h);
+      const turgor::KernelGradientFactor<K> factor(h);
+      // The scale of (1/r) dW/dr is W(0)/h^2; where it crosses zero a relative test is
+      // meaningless, so the comparison carries an absolute floor of 1e-13 of that scale.
+      const double scale = kernel.value(0.0, h) / (h * h);
+      CHECK(std::isfinite(factor(0.0)));
+      for (int k = 1; k <= 2400; ++k) {
+        const double r = support * h * k / 2000.0;  // through and past the support radius
+        INFO("r/h = " << r / h);
+        const double reference = kernel.derivative(r, h) / r;
+        CHECK(factor(r) == turgor::test::approx(reference).epsilon(1e-13).scale(1e-13 * scale));
+        // (Past the support by a hair: at r = 2h exactly, rounding of r/h decides the side.)
+        if (r > support * h * (1.0 + 1e-12)) CHECK(factor(r) == 0.0);
+      }
+      // The limit at r = 0 is the limit of derivative / r (for kernels with the scaled form).
+      if constexpr (turgor::HasScaledGradientFactor<K>) {
+        const double tiny = 1e-9 * h;
+        CHECK(factor(0.0) == turgor::test::approx(kernel.derivative(tiny, h) / tiny).epsilon(1e-7));
+      }
+    }
+  }
+
   SUBCASE("shape: W(0) > 0, dW/dr <= 0 where required, W >= 0 where required, h-scaling") {
     for (const double h : {1.0e-3, 1.0, 4.0}) {
       INFO("h = " << h);

@@ -475,6 +475,7 @@ class BasicCell {
   Neighbors neighbors_{};
   std::vector<Vec2> points_;      // fluid, wall, virtual: the neighbour-search input
   std::vector<Vec2> force_wall_;  // scratch: forces on wall particles [N]
+  std::vector<double> pressure_term_, inverse_density_;  // scratch: P/rho^2, 1/rho per fluid particle
   std::vector<Vec2> stored_fluid_acceleration_, stored_wall_acceleration_;  // PredictorLeapfrog
   std::vector<double> stored_density_rate_, stored_mass_rate_;
   double damping_ = 0.0;
@@ -492,7 +493,6 @@ template <class Policies>
 void BasicCell<Policies>::compute_rates() {
   const std::size_t nf = fluid_.size();
   const std::size_t nw = wall_.size();
-  const Kernel kernel{};
 
   // Geometry of the wall: area, diameter, mean stretch, height (A.17) and its rate (A.16).
   const double area = polygon_area();
@@ -515,9 +515,15 @@ void BasicCell<Policies>::compute_rates() {
   const Attraction attraction(state_.attraction_strength_ratio * numerics_.contact_strength, r0_fw,
                               state_.attraction_cutoff_ratio * r0_fw);
 
-  // Pressures (A.13).
+  // Pressures (A.13), and the per-particle terms of the pair loop (sph.hpp).
+  if (pressure_term_.size() != nf) {
+    pressure_term_.resize(nf);
+    inverse_density_.resize(nf);
+  }
   for (std::size_t i = 0; i < nf; ++i) {
     fluid_.pressure[i] = eos_.pressure(fluid_.density[i], state_.turgor);
+    pressure_term_[i] = sph::pressure_term(fluid_.pressure[i], fluid_.density[i]);
+    inverse_density_[i] = 1.0 / fluid_.density[i];
     fluid_.acceleration[i].setZero();
     fluid_.density_rate[i] = 0.0;  // accumulates d rho*/dt first
   }
@@ -538,29 +544,38 @@ void BasicCell<Policies>::compute_rates() {
 
   const int n_fluid = static_cast<int>(nf);
   const int n_wall = static_cast<int>(nw);
-  const double mu = params_.viscosity;
+  const bool viscous = params_.viscosity > 0.0;
+  const double inv_z = 1.0 / z;
+  const double mu_sum_over_z = 2.0 * params_.viscosity * inv_z;  // (mu_i + mu_j)/Z, one fluid
+  const KernelGradientFactor<Kernel> grad_factor(h_);
+  // Raw pointers, so that the pair loop reads no member through `this` per pair.
+  const double* const pq = pressure_term_.data();
+  const double* const inv_rho = inverse_density_.data();
+  const double* const mass = fluid_.mass.data();
+  const Vec2* const vel = fluid_.velocity.data();
+  Vec2* const acc = fluid_.acceleration.data();
+  double* const drho = fluid_.density_rate.data();
   std::vector<Vec2>& fx = force_wall_;
 
-  neighbors_.for_each_pair(std::span<const Vec2>(points_), [&](int i, int j, const Vec2& x_ij, double r2) {
+  neighbors_.for_each_pair(std::span<const Vec2>(points_), [&](int i, int j, const Vec2& x_ij, double r2)
+                                                               TURGOR_ALWAYS_INLINE {
     if (j < n_fluid) {
       // fluid-fluid: A.10, A.11, A.15
       if (r2 >= support2 || r2 <= 0.0) return;
       const auto ui = static_cast<std::size_t>(i);
       const auto uj = static_cast<std::size_t>(j);
-      const double r = std::sqrt(r2);
-      const double dwdr = kernel.derivative(r, h_);
-      const Vec2 grad = (dwdr / r) * x_ij;
-      const double rho_i = fluid_.density[ui], rho_j = fluid_.density[uj];
-      const double m_i = fluid_.mass[ui], m_j = fluid_.mass[uj];
-      const Vec2 v_ij = fluid_.velocity[ui] - fluid_.velocity[uj];
-      const double s = sph::pressure_factor(fluid_.pressure[ui], rho_i, fluid_.pressure[uj], rho_j, z);
-      Vec2 pair = s * grad;
-      if (mu > 0.0) pair += sph::viscous_factor(mu, mu, rho_i, rho_j, z, r, dwdr) * v_ij;
-      fluid_.acceleration[ui] += m_j * pair;
-      fluid_.acceleration[uj] -= m_i * pair;
+      const double f_w = grad_factor(std::sqrt(r2));  // (1/r) dW/dr
+      const Vec2 grad = f_w * x_ij;
+      const Vec2 v_ij = vel[ui] - vel[uj];
+      Vec2 pair = sph::pressure_factor_from_terms(pq[ui], pq[uj], inv_z) * grad;
+      if (viscous)
+        pair += sph::viscous_factor_from_inverses(mu_sum_over_z, inv_rho[ui], inv_rho[uj], f_w) * v_ij;
+      const double m_i = mass[ui], m_j = mass[uj];
+      acc[ui] += m_j * pair;
+      acc[uj] -= m_i * pair;
       const double vg = v_ij.dot(grad);
-      fluid_.density_rate[ui] += m_j * vg;
-      fluid_.density_rate[uj] += m_i * vg;
+      drho[ui] += m_j * vg;
+      drho[uj] += m_i * vg;
       return;
     }
     if (i < n_fluid) {
@@ -570,7 +585,7 @@ void BasicCell<Policies>::compute_rates() {
       if (f == 0.0) return;
       const Vec2 force = f * x_ij;  // on fluid i
       const auto ui = static_cast<std::size_t>(i);
-      fluid_.acceleration[ui] += force / fluid_.mass[ui];
+      acc[ui] += force / mass[ui];
       if (j < n_fluid + n_wall) {
         fx[static_cast<std::size_t>(j - n_fluid)] -= force;
       } else {

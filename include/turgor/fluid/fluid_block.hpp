@@ -118,6 +118,8 @@ class FluidBlock {
     density_.assign(nf, p.density);
     density_rate_.assign(nf, 0.0);
     pressure_.assign(nf, p.background_pressure);
+    pressure_term_.assign(nf, 0.0);
+    inverse_density_.assign(nf, 1.0 / p.density);
     // Wall ring: 2 side particles per edge at spacing dx/2, starting at each corner.
     points_ = position_;
     const std::size_t per_edge = 2 * side;
@@ -180,7 +182,8 @@ class FluidBlock {
   [[nodiscard]] std::size_t array_bytes() const noexcept {
     return sizeof(Vec2) * (position_.capacity() + velocity_.capacity() + acceleration_.capacity() +
                            points_.capacity()) +
-           sizeof(double) * (density_.capacity() + density_rate_.capacity() + pressure_.capacity());
+           sizeof(double) * (density_.capacity() + density_rate_.capacity() + pressure_.capacity() +
+                             pressure_term_.capacity() + inverse_density_.capacity());
   }
   [[nodiscard]] Vec2 momentum() const noexcept {
     Vec2 m = Vec2::Zero();
@@ -241,6 +244,7 @@ class FluidBlock {
   LennardJonesRepulsion wall_law_;
   std::vector<Vec2> position_, velocity_, acceleration_;
   std::vector<double> density_, density_rate_, pressure_;
+  std::vector<double> pressure_term_, inverse_density_;  // P/rho^2 and 1/rho, per step (sph.hpp)
   std::vector<Vec2> points_;  // fluid positions (copied each step), then the fixed wall ring
   GatherVerletList gather_;
   VerletList pairs_;
@@ -260,6 +264,8 @@ inline void FluidBlock::compute_rates() {
   for (std::ptrdiff_t s = 0; s < n; ++s) {
     const auto i = static_cast<std::size_t>(s);
     pressure_[i] = eos_.pressure(density_[i], p_.background_pressure);
+    pressure_term_[i] = sph::pressure_term(pressure_[i], density_[i]);
+    inverse_density_[i] = 1.0 / density_[i];
     points_[i] = position_[i];
   }
   const double support = QuarticKernel::support_radius * h_;
@@ -271,50 +277,65 @@ inline void FluidBlock::compute_rates() {
   else
     pairs_.build(pts, cutoff);
 
-  const QuarticKernel kernel{};
+  const KernelGradientFactor<QuarticKernel> grad_factor(h_);
   const double z = p_.height;
-  const double mu = p_.viscosity;
-  const double h = h_;
+  const double inv_z = 1.0 / z;
+  const bool viscous = p_.viscosity > 0.0;
+  const double mu_sum_over_z = 2.0 * p_.viscosity * inv_z;
   const double m = mass_;
+  const double inv_m = 1.0 / mass_;
   const LennardJonesRepulsion wall = wall_law_;
   const Vec2* vel = velocity_.data();
   const double* rho = density_.data();
-  const double* pres = pressure_.data();
-  // The pair term of fluid j on fluid i (A.10, A.11, A.15): returns m_j * (acceleration
-  // factor) and adds m_j v_ij . grad_i W to drho.
+  const double* pq = pressure_term_.data();
+  const double* inv_rho = inverse_density_.data();
+  // The pair term of fluid j on fluid i (A.10, A.11, A.15) in the division-free form of
+  // sph.hpp: returns the acceleration factor (before m_j) and v_ij . grad_i W.
   const auto fluid_pair = [&](std::size_t i, std::size_t j, const Vec2& x_ij, double r2, Vec2& pair,
                               double& vg) {
-    const double r = std::sqrt(r2);
-    const double dwdr = kernel.derivative(r, h);
-    const Vec2 grad = (dwdr / r) * x_ij;
+    const double f_w = grad_factor(std::sqrt(r2));  // (1/r) dW/dr
+    const Vec2 grad = f_w * x_ij;
     const Vec2 v_ij = vel[i] - vel[j];
-    pair = sph::pressure_factor(pres[i], rho[i], pres[j], rho[j], z) * grad;
-    if (mu > 0.0) pair += sph::viscous_factor(mu, mu, rho[i], rho[j], z, r, dwdr) * v_ij;
+    pair = sph::pressure_factor_from_terms(pq[i], pq[j], inv_z) * grad;
+    if (viscous) pair += sph::viscous_factor_from_inverses(mu_sum_over_z, inv_rho[i], inv_rho[j], f_w) * v_ij;
     vg = v_ij.dot(grad);
   };
 
   if (p_.loop == FluidBlockLoop::gather) {
+    // Written out rather than through for_each_neighbor_of, so that the row's sums stay in
+    // registers: the same pairs in the same (ascending) order. A row lists the fluid
+    // neighbours first (indices below nf), then the wall particles.
+    const Vec2* x = points_.data();
+    Vec2* acc_out = acceleration_.data();
+    double* drho_out = density_rate_.data();
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
     for (std::ptrdiff_t s = 0; s < n; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      Accumulator acc;
-      gather_.for_each_neighbor_of(pts, i, [&](int j, const Vec2& x_ij, double r2) {
-        if (j < n_fluid) {
-          if (r2 >= support2 || r2 <= 0.0) return;  // also skips i itself
-          Vec2 pair;
-          double vg = 0.0;
-          fluid_pair(i, static_cast<std::size_t>(j), x_ij, r2, pair, vg);
-          acc.a += m * pair;
-          acc.drho += m * vg;
-          return;
-        }
-        const double f = wall.factor(r2);
-        if (f != 0.0) acc.a += (f / m) * x_ij;
-      });
-      acceleration_[i] = acc.a;
-      density_rate_[i] = sph::density_rate(rho[i], m, z, acc.drho, 0.0, 0.0);
+      const std::span<const int> row = gather_.candidates(i);
+      const Vec2 x_i = x[i];
+      Vec2 a = Vec2::Zero();
+      double d = 0.0;
+      std::size_t k = 0;
+      for (; k < row.size() && row[k] < n_fluid; ++k) {
+        const auto j = static_cast<std::size_t>(row[k]);
+        const Vec2 x_ij = x_i - x[j];
+        const double r2 = x_ij.squaredNorm();
+        if (r2 >= support2 || r2 <= 0.0) continue;
+        Vec2 pair;
+        double vg = 0.0;
+        fluid_pair(i, j, x_ij, r2, pair, vg);
+        a += m * pair;
+        d += m * vg;
+      }
+      for (; k < row.size(); ++k) {
+        const Vec2 x_ij = x_i - x[static_cast<std::size_t>(row[k])];
+        const double f = wall.factor(x_ij.squaredNorm());  // zero beyond r0
+        if (f != 0.0) a += (f * inv_m) * x_ij;
+      }
+      acc_out[i] = a;
+      drho_out[i] = sph::density_rate(rho[i], m, z, d, 0.0, 0.0);
     }
     return;
   }
@@ -339,7 +360,7 @@ inline void FluidBlock::compute_rates() {
       return;
     }
     const double f = wall.factor(r2);
-    if (f != 0.0) acceleration_[ui] += (f / m) * x_ij;
+    if (f != 0.0) acceleration_[ui] += (f * inv_m) * x_ij;
   });
   for (std::size_t i = 0; i < nf; ++i)
     density_rate_[i] = sph::density_rate(rho[i], m, z, density_rate_[i], 0.0, 0.0);

@@ -33,6 +33,26 @@ namespace turgor::sph {
   return (mu_i + mu_j) / (rho_i * rho_j) / z * (dwdr / r);
 }
 
+// ---- The same factors from per-particle terms (the pair loops' form) ----------------------
+// The pair loops compute P/rho^2 and 1/rho once per particle and 1/Z once per step, so that a
+// pair costs no division: divisions dominated the pair loop's time (docs/performance.md). The
+// results agree with pressure_factor and viscous_factor to a few ulps (tests/fluid/sph.cpp).
+
+/// P / rho^2 [Pa m^6 kg^-2], particle i's share of A.10's factor.
+[[nodiscard]] inline double pressure_term(double p, double rho) noexcept { return p / (rho * rho); }
+
+/// A.10's factor from the two particles' pressure_term and 1/Z: -(q_i + q_j) / Z.
+[[nodiscard]] inline double pressure_factor_from_terms(double q_i, double q_j, double inv_z) noexcept {
+  return -(q_i + q_j) * inv_z;
+}
+
+/// A.11's factor from (mu_i + mu_j)/Z, 1/rho_i, 1/rho_j and F = (1/r) dW/dr
+/// (KernelGradientFactor): (mu_i + mu_j)/Z (1/rho_i)(1/rho_j) F.
+[[nodiscard]] inline double viscous_factor_from_inverses(double mu_sum_over_z, double inv_rho_i,
+                                                         double inv_rho_j, double grad_factor) noexcept {
+  return mu_sum_over_z * inv_rho_i * inv_rho_j * grad_factor;
+}
+
 /// Rate of the 2-D density of A.15 contributed to i by j: m_j v_ij . grad_i W_ij.
 [[nodiscard]] inline double continuity_term(double m_j, const Vec2& v_ij,
                                             const Vec2& grad_i_w) noexcept {

@@ -51,6 +51,16 @@ struct CubicSplineKernel {
     return -a * 0.75 * t * t;
   }
 
+  /// h^4 (1/r) dW/dr at q = r/h: sigma (9/4 q - 3) inside q < 1 (finite at q = 0), and
+  /// -3/4 sigma (2 - q)^2 / q in the outer shell, the one place it divides
+  /// (KernelGradientFactor).
+  [[nodiscard]] static constexpr double scaled_gradient_factor(double q) noexcept {
+    if (q >= support_radius) return 0.0;
+    if (q < 1.0) return normalisation * (2.25 * q - 3.0);
+    const double t = 2.0 - q;
+    return -normalisation * 0.75 * t * t / q;
+  }
+
   /// W and dW/dr together (bitwise identical to value() and derivative()).
   [[nodiscard]] KernelSample value_and_derivative(double r, double h) const noexcept {
     return {value(r, h), derivative(r, h)};

@@ -60,6 +60,13 @@ struct QuarticKernel {
     return normalisation * inv_h * inv_h * inv_h * (5.0 / 8.0) * q * (q - 1.8) * t;
   }
 
+  /// h^4 (1/r) dW/dr at q = r/h: alpha_d h^2 (5/8) (q - 9/5) (2 - q), the derivative's
+  /// factored form divided by r = q h (KernelGradientFactor). Finite at q = 0.
+  [[nodiscard]] static constexpr double scaled_gradient_factor(double q) noexcept {
+    if (q >= support_radius) return 0.0;
+    return normalisation * (5.0 / 8.0) * (q - 1.8) * (2.0 - q);
+  }
+
   /// W and dW/dr together (bitwise identical to value() and derivative()).
   [[nodiscard]] KernelSample value_and_derivative(double r, double h) const noexcept {
     return {value(r, h), derivative(r, h)};

@@ -44,6 +44,14 @@ struct WendlandC2Kernel {
     return -5.0 * normalisation * inv_h * inv_h * inv_h * q * t * t * t;
   }
 
+  /// h^4 (1/r) dW/dr at q = r/h: -5 sigma (1 - q/2)^3, the derivative divided by r = q h
+  /// (KernelGradientFactor). Finite at q = 0.
+  [[nodiscard]] static constexpr double scaled_gradient_factor(double q) noexcept {
+    if (q >= support_radius) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * normalisation * t * t * t;
+  }
+
   /// W and dW/dr together (bitwise identical to value() and derivative()).
   [[nodiscard]] KernelSample value_and_derivative(double r, double h) const noexcept {
     return {value(r, h), derivative(r, h)};

@@ -295,6 +295,17 @@ class GatherVerletList {
     rows_.visit_row(points.data(), i, cutoff2_, f);
   }
 
+  /// Row i of the list itself: every point j != i that was within the list radius (cutoff
+  /// plus skin) at the last rebuild, in ascending j. A superset of the neighbours within
+  /// cutoff, so a caller must test r2 itself; for hand-written inner loops that test against
+  /// their own, smaller radius anyway (FluidBlock). i < queries of the latest build().
+  [[nodiscard]] std::span<const int> candidates(std::size_t i) const {
+    TURGOR_ASSERT(i < queries_);
+    const auto b = static_cast<std::size_t>(rows_.start[i]);
+    const auto e = static_cast<std::size_t>(rows_.start[i + 1]);
+    return std::span<const int>(rows_.columns).subspan(b, e - b);
+  }
+
   [[nodiscard]] double skin_fraction() const noexcept { return skin_fraction_; }
   [[nodiscard]] std::size_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] std::size_t builds() const noexcept { return builds_; }
