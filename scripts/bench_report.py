@@ -10,6 +10,9 @@ fluid_block, the growth exponent of tissue_step cost with particle count (least-
 slope of log time against log particles), bytes per particle, the neighbour-search and
 kernel figures, and the issue's targets met or missed.
 
+With --benchmark_repetitions=N (best with --benchmark_enable_random_interleaving=true) each
+benchmark's fastest repetition is used: other work on a shared machine only adds time.
+
 "cpu" is Google Benchmark's cpu_time: the CPU time of the benchmark's own thread, so for a
 threads:2 row it leaves out the OpenMP worker. Compare threads with the wall-clock column.
 """
@@ -27,15 +30,32 @@ TARGET_EXPONENT = 1.05       # cost ~ particles^exponent over the tissue series
 
 
 def load(stream):
+    """Rows of the JSON. With --benchmark_repetitions=N each benchmark keeps its fastest
+    repetition (by wall clock), and the aggregates are dropped: on a shared machine other work
+    only ever adds time, so the minimum is the figure least disturbed by it. The row records
+    how many repetitions it was chosen from ("repetitions")."""
     data = json.load(stream)
-    rows = []
+    best = {}
+    order = []
     for b in data.get("benchmarks", []):
-        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+        if b.get("run_type") == "aggregate":
             continue
         scale = UNIT_NS[b.get("time_unit", "ns")]
         b["real_ns"] = b["real_time"] * scale
         b["cpu_ns"] = b["cpu_time"] * scale
-        rows.append(b)
+        key = b.get("run_name", b["name"])
+        if key not in best:
+            order.append(key)
+            b["repetitions"] = 1
+            best[key] = b
+            continue
+        seen = best[key]["repetitions"] + 1
+        if b["real_ns"] < best[key]["real_ns"]:
+            best[key] = b
+        best[key]["repetitions"] = seen
+    rows = [best[k] for k in order]
+    # Random interleaving shuffles the output; report in the benchmarks' registration order.
+    rows.sort(key=lambda b: (b.get("family_index", 0), b.get("per_family_instance_index", 0)))
     return data.get("context", {}), rows
 
 

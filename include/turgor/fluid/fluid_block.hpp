@@ -315,8 +315,9 @@ inline void FluidBlock::compute_rates() {
       const auto i = static_cast<std::size_t>(s);
       const std::span<const int> row = gather_.candidates(i);
       const Vec2 x_i = x[i];
-      Vec2 a = Vec2::Zero();
-      double d = 0.0;
+      // Every fluid particle has the mass m, so the fluid sums take m once, at the end.
+      Vec2 sum_pair = Vec2::Zero();
+      double sum_vg = 0.0;
       std::size_t k = 0;
       for (; k < row.size() && row[k] < n_fluid; ++k) {
         const auto j = static_cast<std::size_t>(row[k]);
@@ -326,9 +327,11 @@ inline void FluidBlock::compute_rates() {
         Vec2 pair;
         double vg = 0.0;
         fluid_pair(i, j, x_ij, r2, pair, vg);
-        a += m * pair;
-        d += m * vg;
+        sum_pair += pair;
+        sum_vg += vg;
       }
+      Vec2 a = m * sum_pair;
+      const double d = m * sum_vg;
       for (; k < row.size(); ++k) {
         const Vec2 x_ij = x_i - x[static_cast<std::size_t>(row[k])];
         const double f = wall.factor(x_ij.squaredNorm());  // zero beyond r0
