@@ -29,6 +29,8 @@
 #include <turgor/scene/scene.hpp>
 #include <turgor/turgor.hpp>
 
+#include "../common/signal_stop.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -222,14 +224,6 @@ void write_summary(const std::vector<CellRow>& rows, const fs::path& path) {
   table.write(path);
 }
 
-/// Set by SIGINT/SIGTERM; a watcher thread turns it into a stop request for relax(), which
-/// returns between steps. Finished states are already on disk; the current one is dropped.
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_signal(int sig) {
-  g_interrupted = 1;
-  std::signal(sig, SIG_DFL);  // a second signal ends the program at once
-}
-
 /// What a checkpoint must agree on with the run that resumes from it.
 turgor::io::CheckpointMetadata fingerprint(const Options& opt) {
   turgor::scene::Scene physics = opt.scene;
@@ -281,18 +275,10 @@ int run(const Options& opt, const Method& method) {
                  elapsed, eta, what.c_str());
   };
 
-  std::stop_source stop;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::jthread watcher([&stop](std::stop_token own) {
-    while (!own.stop_requested()) {
-      if (g_interrupted) {
-        stop.request_stop();
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
+  // SIGINT/SIGTERM stop the relaxation between steps; finished states are already on disk,
+  // the current one is dropped.
+  turgor_examples::SignalStop signal_stop("case_hardening_study");
+  std::stop_source& stop = signal_stop.source();
 
   const turgor::io::CheckpointMetadata expected = fingerprint(opt);
   // A finished state: relaxed now, or loaded from its checkpoint under --resume.
@@ -419,7 +405,6 @@ int run(const Options& opt, const Method& method) {
       if (interrupted) break;
     }
   }
-  watcher.request_stop();
   write_study(rows, opt.out / "study.csv");
   write_summary(rows, opt.out / "summary.csv");
   const double elapsed = std::chrono::duration<double>(clock::now() - started).count();

@@ -45,6 +45,8 @@
 #include <turgor/materials/materials.hpp>
 #include <turgor/turgor.hpp>
 
+#include "../common/signal_stop.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -126,9 +128,6 @@ struct Outcome {
   bool interrupted = false;
   std::string failure;  // an InstabilityError's message: the run stopped, no metrics
 };
-
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int s) { g_signal.store(s); }
 
 turgor::materials::Material material_for(const Config& c) {
   turgor::materials::Material m = turgor::materials::material("apple", c.wall_particles);
@@ -343,21 +342,8 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::stop_source stop;
-  std::jthread watcher([&](std::stop_token done) {
-    while (!done.stop_requested()) {
-      if (g_signal.load() != 0) {
-        std::fprintf(stderr, "speed_accuracy: signal %d: stopping after this step\n", g_signal.load());
-        stop.request_stop();
-        std::signal(SIGINT, SIG_DFL);
-        std::signal(SIGTERM, SIG_DFL);
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
+  turgor_examples::SignalStop signal_stop("speed_accuracy");
+  std::stop_source& stop = signal_stop.source();
 
   try {
     fs::create_directories(out);
