@@ -35,8 +35,7 @@ def load(stream):
     only ever adds time, so the minimum is the figure least disturbed by it. The row records
     how many repetitions it was chosen from ("repetitions")."""
     data = json.load(stream)
-    best = {}
-    order = []
+    best = {}  # run_name -> fastest repetition, in first-seen order
     for b in data.get("benchmarks", []):
         if b.get("run_type") == "aggregate":
             continue
@@ -45,7 +44,6 @@ def load(stream):
         b["cpu_ns"] = b["cpu_time"] * scale
         key = b.get("run_name", b["name"])
         if key not in best:
-            order.append(key)
             b["repetitions"] = 1
             best[key] = b
             continue
@@ -53,7 +51,7 @@ def load(stream):
         if b["real_ns"] < best[key]["real_ns"]:
             best[key] = b
         best[key]["repetitions"] = seen
-    rows = [best[k] for k in order]
+    rows = list(best.values())
     # Random interleaving shuffles the output; report in the benchmarks' registration order.
     rows.sort(key=lambda b: (b.get("family_index", 0), b.get("per_family_instance_index", 0)))
     return data.get("context", {}), rows

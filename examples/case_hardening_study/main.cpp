@@ -9,9 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <stop_token>
-#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -229,12 +229,6 @@ class FluidBlock {
     p.validate();
     return p;
   }
-  /// Rates of fluid particle i from neighbour j (fluid or wall) at x_ij, r2; accumulated into
-  /// a (acceleration) and drho (d rho*/dt, before the 1/Z).
-  struct Accumulator {
-    Vec2 a = Vec2::Zero();
-    double drho = 0.0;
-  };
 
   FluidBlockParameters p_;
   TaitEquationOfState eos_;

@@ -56,7 +56,7 @@ concept HasScaledGradientFactor = requires(double q) {
 /// division by q). For a kernel without scaled_gradient_factor it is derivative(r, h) / r.
 /// At r = 0 it returns the finite limit for kernels with the scaled form and 0 otherwise; the
 /// pair loops never ask for it there, since grad W is zero at r = 0 anyway.
-/// Agrees with derivative(r, h) / r to a few ulps (tests/kernels/kernels.cpp).
+/// Agrees with derivative(r, h) / r to a few ulps (tests/kernels/conformance.hpp).
 template <SmoothingKernel K>
 class KernelGradientFactor {
  public:
