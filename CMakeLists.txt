@@ -1,5 +1,12 @@
 cmake_minimum_required(VERSION 3.20)
-project(turgor VERSION 0.1.0
+# The version lives in include/turgor/config.hpp only; read it from there.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/turgor/config.hpp turgor_version_lines
+  REGEX "^#define TURGOR_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*#define TURGOR_VERSION_${part} ([0-9]+).*" "\\1" turgor_version_${part}
+    "${turgor_version_lines}")
+endforeach()
+project(turgor VERSION ${turgor_version_MAJOR}.${turgor_version_MINOR}.${turgor_version_PATCH}
   DESCRIPTION "Header-only SPH-DEM simulation of drying plant cells and tissues"
   LANGUAGES CXX)
 

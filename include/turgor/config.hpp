@@ -4,9 +4,16 @@
 #include <cstdio>
 #include <cstdlib>
 
+// The version, in one place: CMakeLists.txt reads these three lines.
 #define TURGOR_VERSION_MAJOR 0
-#define TURGOR_VERSION_MINOR 1
+#define TURGOR_VERSION_MINOR 2
 #define TURGOR_VERSION_PATCH 0
+#define TURGOR_STRINGIFY_DETAIL(x) #x
+#define TURGOR_STRINGIFY(x) TURGOR_STRINGIFY_DETAIL(x)
+/// "MAJOR.MINOR.PATCH", e.g. written into checkpoints.
+#define TURGOR_VERSION_STRING                                                            \
+  TURGOR_STRINGIFY(TURGOR_VERSION_MAJOR)                                                 \
+  "." TURGOR_STRINGIFY(TURGOR_VERSION_MINOR) "." TURGOR_STRINGIFY(TURGOR_VERSION_PATCH)
 
 /// Hot-path invariant check. Off unless TURGOR_ENABLE_ASSERTS is defined (tests define it);
 /// a user may define TURGOR_ASSERT before including turgor to route failures elsewhere.
