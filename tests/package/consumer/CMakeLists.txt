@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
 project(turgor_consumer LANGUAGES CXX)
-find_package(turgor 0.1 CONFIG REQUIRED)
+find_package(turgor 0.2 CONFIG REQUIRED)
 add_executable(turgor_consumer main.cpp)
 target_link_libraries(turgor_consumer PRIVATE turgor::turgor)
