@@ -17,29 +17,29 @@
 namespace {
 
 struct NoBendingPolicies : turgor::DefaultCellPolicies {
-  using Bending = turgor::NoBending;
+  using vertex_terms = turgor::TermList<>;  // no bending
 };
 struct NoContractionPolicies : turgor::DefaultCellPolicies {
-  using Contraction = turgor::NoContraction;
+  using bond_terms = turgor::TermList<turgor::WallSpring, turgor::WallDashpot>;  // no contraction
 };
 struct NoOsmosisPolicies : turgor::DefaultCellPolicies {
-  using MassTransfer = turgor::NoMassTransfer;
+  using particle_terms = turgor::TermList<>;  // no mass transfer
 };
 struct NoAttractionPolicies : turgor::DefaultCellPolicies {
-  using Attraction = turgor::NoAttraction;
+  using fluid_wall_terms = turgor::TermList<turgor::FluidWallRepulsion>;  // no attraction
 };
 struct BarePolicies : turgor::DefaultCellPolicies {
-  using Bending = turgor::NoBending;
-  using Contraction = turgor::NoContraction;
-  using MassTransfer = turgor::NoMassTransfer;
-  using Attraction = turgor::NoAttraction;
+  using vertex_terms = turgor::TermList<>;  // no bending
+  using bond_terms = turgor::TermList<turgor::WallSpring, turgor::WallDashpot>;  // no contraction
+  using particle_terms = turgor::TermList<>;  // no mass transfer
+  using fluid_wall_terms = turgor::TermList<turgor::FluidWallRepulsion>;  // no attraction
 };
 
 // Neighbour search: the cell list rebuilt every step (the search before the Verlet list) and
 // the Verlet list at several skins (fractions of the cutoff). Every Verlet row computes
 // bitwise the same trajectory; only the cost differs.
 struct CellListPolicies : turgor::DefaultCellPolicies {
-  using Neighbors = turgor::CellList;
+  using neighbor_search = turgor::CellList;
 };
 template <int SkinPercent>
 struct Skin : turgor::VerletList {
@@ -47,7 +47,7 @@ struct Skin : turgor::VerletList {
 };
 template <int SkinPercent>
 struct SkinPolicies : turgor::DefaultCellPolicies {
-  using Neighbors = Skin<SkinPercent>;
+  using neighbor_search = Skin<SkinPercent>;
 };
 
 /// A cell in a dried osmotic state (X/X0 = 0.8), so contraction and osmosis are active.

@@ -1,4 +1,4 @@
-// The SPH box (turgor/fluid/fluid_block.hpp): N = side^2 fluid particles, Tait EOS, quartic
+// The SPH box (bench/fluid_block.hpp): N = side^2 fluid particles, Tait EOS, quartic
 // kernel (h = 1.3 dx, ~20 neighbours), at rest with a small perturbation, in a fixed ring of
 // wall particles. The scene every SPH code can run, to set our cost beside theirs.
 //
@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include <turgor/fluid/fluid_block.hpp>
+#include "fluid_block.hpp"
 
 #include "common.hpp"
 

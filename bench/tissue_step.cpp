@@ -88,7 +88,7 @@ void tissue_step(benchmark::State& state) {
 
 // The neighbour search before the Verlet list: every cell's cell list rebuilt every step.
 struct CellListPolicies : turgor::DefaultCellPolicies {
-  using Neighbors = turgor::CellList;
+  using neighbor_search = turgor::CellList;
 };
 BENCHMARK(tissue_step<turgor::BasicTissue<CellListPolicies>>)
     ->Name("tissue_step_cell_list")

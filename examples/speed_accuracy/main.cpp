@@ -112,7 +112,7 @@ std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool t
 
 template <class K>
 struct KernelPolicies : turgor::DefaultCellPolicies {
-  using Kernel = K;
+  using kernel = K;
 };
 
 /// What a run measured: the case's means at X/X0 = 0.3 of each cell's ratio to its own fresh

@@ -69,8 +69,8 @@ TEST_CASE("an isolated cell conserves linear momentum with every force on, and a
 namespace {
 template <class Integrator_, class Height_>
 struct OrderPolicies : turgor::DefaultCellPolicies {
-  using Integrator = Integrator_;
-  using Height = Height_;
+  using integrator = Integrator_;
+  using height_law = Height_;
 };
 
 /// Observed orders from position differences at dt, dt/2, dt/4, dt/8 (undamped cell).

@@ -35,7 +35,7 @@ TEST_CASE("osmosis limit: scales as 1 / L_p, and a closed wall has none") {
   CHECK(std::isinf(permeable_cell(0.0).time_step_limits().osmosis));
   // A model without mass transfer has no osmosis limit whatever L_p.
   struct Closed : turgor::DefaultCellPolicies {
-    using MassTransfer = turgor::NoMassTransfer;
+    using particle_terms = turgor::TermList<>;  // no mass transfer
   };
   turgor::CellParameters p = turgor::materials::apple(24);
   p.permeability *= 1e4;

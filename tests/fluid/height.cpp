@@ -45,3 +45,10 @@ TEST_CASE("height laws") {
   CHECK(law.height(1.1, z0) == turgor::test::approx(turgor::out_of_plane_stretch(1.1) * 1.1 * z0));
   CHECK(law.height(1.1, z0) > z0);
 }
+
+TEST_CASE("A.16's dZ/dt: the backward difference over the last step, zero before the first") {
+  CHECK(turgor::height_rate(1.2e-4, 1.0e-4, 2e-9) == doctest::Approx(0.2e-4 / 2e-9).epsilon(1e-12));
+  CHECK(turgor::height_rate(1.0e-4, 1.2e-4, 2e-9) < 0.0);
+  CHECK(turgor::height_rate(1.2e-4, 1.0e-4, 0.0) == 0.0);
+  CHECK(turgor::height_rate(1.0e-4, 1.0e-4, 1e-9) == 0.0);
+}

@@ -18,7 +18,7 @@
 namespace {
 
 struct NoBendingPolicies : turgor::DefaultCellPolicies {
-  using Bending = turgor::NoBending;
+  using vertex_terms = turgor::TermList<>;  // no bending
 };
 
 template <class T>

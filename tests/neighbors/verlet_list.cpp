@@ -184,7 +184,7 @@ TEST_CASE("VerletList: bad input names the parameter and leaves the list intact"
 namespace {
 template <class N>
 struct PoliciesWith : turgor::DefaultCellPolicies {
-  using Neighbors = N;
+  using neighbor_search = N;
 };
 struct WideSkin : VerletList {
   WideSkin() : VerletList(0.6) {}

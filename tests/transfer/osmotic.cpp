@@ -7,7 +7,6 @@
 #include "turgor/transfer/concepts.hpp"
 
 static_assert(turgor::MassTransfer<turgor::OsmoticMassTransfer>);
-static_assert(turgor::MassTransfer<turgor::NoMassTransfer>);
 struct BadTransfer {
   double mass_rate(double) const { return 0; }
 };
@@ -33,5 +32,4 @@ TEST_CASE("A_c is the total surface of the cylinder, P Z + 2A") {
 TEST_CASE("permeability must be non-negative") {
   CHECK_THROWS_AS(turgor::OsmoticMassTransfer(-1e-6), turgor::ParameterError);
   CHECK_NOTHROW(turgor::OsmoticMassTransfer(0.0));
-  CHECK(turgor::NoMassTransfer{}.mass_rate(1, 1, 1, 1, 1) == 0.0);
 }

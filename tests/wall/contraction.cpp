@@ -13,5 +13,4 @@ TEST_CASE("A.8: zero at X/X0 = 1 at the fresh length; rest length shortens with 
   CHECK(c.tension(c.rest_length(l0p, 0.6), l0p, 0.6) == turgor::test::approx(0.0).scale(1e-12));
   CHECK_THROWS_AS(turgor::LinearContraction(-1.0, 0.5), turgor::ParameterError);
   CHECK_THROWS_AS(turgor::LinearContraction(1.0, 1.5), turgor::ParameterError);
-  CHECK(turgor::NoContraction{}.tension(1, 2, 0.3) == 0.0);
 }

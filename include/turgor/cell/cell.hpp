@@ -1,101 +1,63 @@
 #pragma once
 /// \file
-/// One plant cell: SPH fluid (protoplasm) inside a closed DEM wall, composed from policies.
+/// One plant cell: SPH fluid (protoplasm) inside a closed DEM wall, composed from a policy
+/// bundle (cell/policies.hpp).
 ///
-/// `BasicCell<Policies>` owns the particle state (structure of arrays) and evaluates the rates
-/// of A.1-A.20 in one pass over a neighbour list built per step; the integrator
-/// (`Policies::Integrator`) only sequences kick / drift / compute_rates. A policy whose
-/// `enabled` is false (NoBending, NoContraction, NoMassTransfer, NoAttraction) is removed at
-/// compile time by `if constexpr`, so a scene pays only for the terms it models.
-///
-/// Particle kinds: fluid [0, n_f), wall [0, n_w) on a closed counter-clockwise chain, and n_w
-/// zero-mass virtual particles at the segment midpoints that repel fluid (their reaction is
-/// split half and half onto the two wall particles of the segment).
+/// `BasicCell<Policies>` owns the particle state (cell/particles.hpp) and evaluates the rates
+/// of A.1-A.20 in one compute_rates(): a geometry pass (wall area, A.12 smoothing length,
+/// A.17 height and its rate A.16), a particle pass (A.13 pressures), then the bundle's terms
+/// through the loop layer of turgor/detail/ (one fused pass over the neighbour pairs, one over
+/// the wall's bonds and one over its vertices), and last the per-particle rates (A.18 mass
+/// transfer, A.14 density). The integrator (`Policies::integrator`) only sequences kick /
+/// drift / compute_rates.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "turgor/cell/parameters.hpp"
+#include "turgor/cell/particles.hpp"
+#include "turgor/cell/policies.hpp"
 #include "turgor/cell/setup.hpp"
 #include "turgor/cell/state.hpp"
 #include "turgor/cell/time_step.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/core/types.hpp"
+#include "turgor/detail/cell_pair_loop.hpp"
+#include "turgor/detail/wall_loops.hpp"
 #include "turgor/fluid/height.hpp"
 #include "turgor/fluid/smoothing_length.hpp"
 #include "turgor/fluid/sph.hpp"
-#include "turgor/fluid/tait.hpp"
 #include "turgor/geometry/polygon.hpp"
-#include "turgor/integrators/leapfrog.hpp"
-#include "turgor/kernels/quartic.hpp"
-#include "turgor/neighbors/verlet_list.hpp"
-#include "turgor/transfer/osmotic.hpp"
-#include "turgor/wall/bending.hpp"
-#include "turgor/wall/contraction.hpp"
+#include "turgor/terms/context.hpp"
 #include "turgor/wall/dashpot.hpp"
-#include "turgor/wall/lennard_jones.hpp"
 #include "turgor/wall/neo_hookean.hpp"
 
 namespace turgor {
 
-/// The paper's model (A.1-A.20): quartic kernel, Tait fluid, A.17 height, osmosis, bending,
-/// contraction and fluid-wall attraction, kick-drift-kick leapfrog.
-struct DefaultCellPolicies {
-  using Kernel = QuarticKernel;
-  using EquationOfState = TaitEquationOfState;
-  using Height = WallIncompressibleHeight;
-  using MassTransfer = OsmoticMassTransfer;
-  using Bending = TangentBending;
-  using Contraction = LinearContraction;
-  using Attraction = LennardJonesAttraction;
-  using Integrator = Leapfrog;
-  using Neighbors = VerletList;  // docs/performance.md "Verlet list": before/after
-};
-
-/// Structure-of-arrays fluid state.
-struct FluidParticles {
-  std::vector<Vec2> position, velocity, acceleration;  ///< [m], [m/s], [m/s^2]
-  std::vector<double> density, density_rate;           ///< rho [kg/m^3], d rho/dt
-  std::vector<double> mass, mass_rate;                 ///< m [kg], dm/dt [kg/s]
-  std::vector<double> pressure;                        ///< P [Pa] at the last rate evaluation
-  [[nodiscard]] std::size_t size() const noexcept { return position.size(); }
-};
-
-/// Structure-of-arrays wall state (all wall particles share one mass).
-struct WallParticles {
-  std::vector<Vec2> position, velocity, acceleration;
-  std::vector<Vec2> virtual_position;  ///< segment midpoints (zero mass)
-  double mass = 0.0;                   ///< per particle [kg]
-  [[nodiscard]] std::size_t size() const noexcept { return position.size(); }
-};
-
-template <class Policies = DefaultCellPolicies>
+template <CellPolicies Policies = DefaultCellPolicies>
 class BasicCell {
  public:
   using policies = Policies;
-  using Kernel = typename Policies::Kernel;
-  using Eos = typename Policies::EquationOfState;
-  using Height = typename Policies::Height;
-  using Transfer = typename Policies::MassTransfer;
-  using Bending = typename Policies::Bending;
-  using Contraction = typename Policies::Contraction;
-  using Attraction = typename Policies::Attraction;
-  using Integrator = typename Policies::Integrator;
-  using Neighbors = typename Policies::Neighbors;
+  using Kernel = typename Policies::kernel;
+  using Eos = typename Policies::equation_of_state;
+  using Neighbors = typename Policies::neighbor_search;
+  /// Whether the bundle has per-particle rates (mass transfer): the fluid mass is integrated.
+  static constexpr bool transfers_mass = Policies::particle_terms::size > 0;
 
   /// Builds the initial hexagon (centred at `centre`) with the fresh state of `p` imposed:
-  /// X/X0 = 1, P_T = p.turgor, Pi = p.osmotic_potential, L_p = p.permeability.
-  explicit BasicCell(const CellParameters& p, const Vec2& centre = Vec2::Zero())
+  /// X/X0 = 1, P_T = p.turgor, Pi = p.osmotic_potential, L_p = p.permeability. `search` is the
+  /// neighbour search with its run-time settings (e.g. `VerletList(skin_fraction)`).
+  explicit BasicCell(const CellParameters& p, const Vec2& centre = Vec2::Zero(), Neighbors search = {})
       : params_(p),
         numerics_(derive_numerics(p)),
         eos_(p.fluid_density, p.compression_modulus),
         wall_law_(p.shear_modulus, p.height, p.wall_thickness, p.beta),
-        bending_(numerics_.bending_stiffness, 2.0 * pi / p.wall_particles),
-        contraction_(numerics_.contraction_stiffness, p.contraction_ratio) {
+        neighbors_(std::move(search)) {
     wall_.position = hexagon_wall(centre, p.hexagon_perimeter, p.wall_particles);
     fluid_.position = hexagon_fluid_lattice(centre, p.hexagon_perimeter, numerics_.spacing);
     const std::size_t nf = fluid_.position.size();
@@ -122,7 +84,7 @@ class BasicCell {
     state_.permeability = p.permeability;
     state_.attraction_strength_ratio = p.attraction_strength_ratio;
     state_.attraction_cutoff_ratio = p.attraction_cutoff_ratio;
-    height_ = Height{}.height(1.0, p.height);
+    height_ = typename Policies::height_law{}.height(1.0, p.height);
     previous_height_ = height_;
     points_.resize(nf + 2 * nw);
     force_wall_.assign(nw, Vec2::Zero());
@@ -135,7 +97,7 @@ class BasicCell {
     for (std::size_t i = 0; i < nf; ++i) {
       fluid_.velocity[i] += dt * fluid_.acceleration[i];
       fluid_.density[i] += dt * fluid_.density_rate[i];
-      if constexpr (Transfer::enabled) fluid_.mass[i] += dt * fluid_.mass_rate[i];
+      if constexpr (transfers_mass) fluid_.mass[i] += dt * fluid_.mass_rate[i];
     }
     for (std::size_t k = 0; k < wall_.size(); ++k) wall_.velocity[k] += dt * wall_.acceleration[k];
   }
@@ -145,7 +107,7 @@ class BasicCell {
     stored_fluid_acceleration_ = fluid_.acceleration;
     stored_density_rate_ = fluid_.density_rate;
     stored_wall_acceleration_ = wall_.acceleration;
-    if constexpr (Transfer::enabled) stored_mass_rate_ = fluid_.mass_rate;
+    if constexpr (transfers_mass) stored_mass_rate_ = fluid_.mass_rate;
   }
 
   /// Kicks by dt times (current - stored) rates (PredictorLeapfrog).
@@ -154,7 +116,7 @@ class BasicCell {
     for (std::size_t i = 0; i < nf; ++i) {
       fluid_.velocity[i] += dt * (fluid_.acceleration[i] - stored_fluid_acceleration_[i]);
       fluid_.density[i] += dt * (fluid_.density_rate[i] - stored_density_rate_[i]);
-      if constexpr (Transfer::enabled)
+      if constexpr (transfers_mass)
         fluid_.mass[i] += dt * (fluid_.mass_rate[i] - stored_mass_rate_[i]);
     }
     for (std::size_t k = 0; k < wall_.size(); ++k)
@@ -171,9 +133,9 @@ class BasicCell {
   /// Evaluates every rate of A.1-A.20 at the current state.
   void compute_rates();
 
-  /// One step of Policies::Integrator (rates must be current; they are left current).
+  /// One step of Policies::integrator (rates must be current; they are left current).
   void step(double dt) {
-    Integrator{}.step(*this, dt);
+    typename Policies::integrator{}.step(*this, dt);
     ++steps_;
   }
 
@@ -216,11 +178,11 @@ class BasicCell {
   }
 
   /// Sets the mass of every wall particle [kg] and the dashpot gamma that follows from it
-  /// (gamma = damping_ratio 2 sqrt(k m_w), DESIGN: gamma follows the wall mass).
+  /// (gamma = damping_ratio 2 sqrt(k m_w): gamma follows the wall mass, docs/model.md).
   void set_wall_mass(double mass) {
     detail::require_positive("wall particle mass [kg]", mass);
     wall_.mass = mass;
-    damping_ = params_.damping_ratio * 2.0 * std::sqrt(numerics_.wall_stiffness * mass);
+    damping_ = LinearDashpot::from_critical_ratio(params_.damping_ratio, numerics_.wall_stiffness, mass);
   }
 
   /// Records the current (relaxed fresh) state as the reference of every later state.
@@ -236,7 +198,7 @@ class BasicCell {
   }
 
   /// Scales every fluid particle mass by `mass_factor` and moves all particles affinely about
-  /// the wall centroid by sqrt(mass_factor), so the fluid keeps its density (trial-cell §4.4).
+  /// the wall centroid by sqrt(mass_factor), so the fluid keeps its density.
   /// Velocities are zeroed.
   void rescale_fluid_mass(double mass_factor) {
     detail::require_positive("fluid mass factor", mass_factor);
@@ -367,20 +329,24 @@ class BasicCell {
       l += wall_.mass * cross(wall_.position[k], wall_.velocity[k]);
     return l;
   }
-  /// Axial tension of segment k (spring + contraction) [N].
-  [[nodiscard]] double segment_tension(std::size_t k) const noexcept {
+  /// Axial tension of every wall segment [N]: the sum of the bond terms' tensions (A.2 + A.8).
+  [[nodiscard]] std::vector<double> segment_tensions() const {
     const std::size_t n = wall_.size();
-    const double len = (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
-    double t = wall_law_.tension(len / numerics_.segment_length);
-    if constexpr (Contraction::enabled) {
-      if (has_fresh_reference()) t += contraction_.tension(len, fresh_.segment_lengths[k], state_.x_over_x0);
+    const auto bonds = make_terms<typename Policies::bond_terms>(
+        term_context(wall_perimeter(), std::abs(polygon_area())));
+    std::vector<double> t(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double len = (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
+      t[k] = sum_terms<detail::IsAxialBondTerm>(bonds, 0.0, [&](const auto& term) { return term.tension(len, k); });
     }
     return t;
   }
+  /// Axial tension of segment k [N] (see segment_tensions).
+  [[nodiscard]] double segment_tension(std::size_t k) const { return segment_tensions().at(k); }
   /// Mean wall tension over segments [N].
-  [[nodiscard]] double mean_wall_tension() const noexcept {
+  [[nodiscard]] double mean_wall_tension() const {
     double t = 0.0;
-    for (std::size_t k = 0; k < wall_.size(); ++k) t += segment_tension(k);
+    for (double tk : segment_tensions()) t += tk;
     return t / static_cast<double>(wall_.size());
   }
   /// Number of fluid particles outside the wall polygon.
@@ -400,6 +366,12 @@ class BasicCell {
   [[nodiscard]] TimeStepLimits time_step_limits() const;
 
  private:
+  /// What the terms read, from the current state (geometry as given).
+  [[nodiscard]] CellTermContext term_context(double perimeter, double area) const noexcept {
+    return CellTermContext{params_, numerics_, state_, fresh_, fluid_, length_scale_, damping_, h_, height_,
+                           1.0 / height_, perimeter, area, pressure_term_, inverse_density_};
+  }
+
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.
   [[noreturn]] void throw_instability() const {
     std::ostringstream msg;
@@ -466,8 +438,6 @@ class BasicCell {
   DerivedNumerics numerics_;
   Eos eos_;
   NeoHookeanWall wall_law_;
-  Bending bending_;
-  Contraction contraction_;
   CellState state_{};
   FreshReference fresh_{};
   FluidParticles fluid_{};
@@ -489,33 +459,25 @@ class BasicCell {
   std::size_t steps_ = 0;
 };
 
-template <class Policies>
+template <CellPolicies Policies>
 void BasicCell<Policies>::compute_rates() {
   const std::size_t nf = fluid_.size();
   const std::size_t nw = wall_.size();
 
-  // Geometry of the wall: area, diameter, mean stretch, height (A.17) and its rate (A.16).
+  // Geometry of the wall: area, diameter, smoothing length (A.12), height (A.17), dZ/dt (A.16).
   const double area = polygon_area();
   const double perimeter = wall_perimeter();
   const double diameter = std::sqrt(4.0 * std::abs(area) / pi);
   if (!std::isfinite(diameter) || !(diameter > 0.0)) throw_instability();
-  length_scale_ = diameter / initial_diameter_;
+  length_scale_ = turgor::length_scale(diameter, initial_diameter_);
   h_ = length_scale_ * numerics_.smoothing_length;  // A.12
   const double lambda_mean = perimeter / (static_cast<double>(nw) * numerics_.segment_length);
-  height_ = Height{}.height(lambda_mean, params_.height);
+  height_ = typename Policies::height_law{}.height(lambda_mean, params_.height);
   const double z = height_;
-  const double z_rate = last_dt_ > 0.0 ? (height_ - previous_height_) / last_dt_ : 0.0;
+  const double z_rate = height_rate(height_, previous_height_, last_dt_);
   previous_height_ = height_;
 
-  // Interaction laws at the current length scale (DESIGN §5.6: LJ lengths follow D/D0).
-  const double r0_fw = length_scale_ * numerics_.fluid_wall_length;
-  const double r0_ww = length_scale_ * numerics_.wall_wall_length;
-  const LennardJonesRepulsion fluid_wall(numerics_.contact_strength, r0_fw);
-  const LennardJonesRepulsion wall_wall(numerics_.contact_strength, r0_ww);
-  const Attraction attraction(state_.attraction_strength_ratio * numerics_.contact_strength, r0_fw,
-                              state_.attraction_cutoff_ratio * r0_fw);
-
-  // Pressures (A.13), and the per-particle terms of the pair loop (sph.hpp).
+  // Particle pass: pressures (A.13) and the per-particle factors of the pair terms.
   if (pressure_term_.size() != nf) {
     pressure_term_.resize(nf);
     inverse_density_.resize(nf);
@@ -532,122 +494,36 @@ void BasicCell<Policies>::compute_rates() {
     force_wall_[k].setZero();
   }
 
-  // Neighbour search over fluid, wall and virtual particles together.
+  // The terms of this evaluation, and one search over fluid, wall and virtual particles.
+  const CellTermContext ctx = term_context(perimeter, std::abs(area));
+  const auto fluid_pair = make_terms<typename Policies::fluid_pair_terms>(ctx);
+  const auto fluid_wall = make_terms<typename Policies::fluid_wall_terms>(ctx);
+  const auto wall_pair = make_terms<typename Policies::wall_pair_terms>(ctx);
   std::copy(fluid_.position.begin(), fluid_.position.end(), points_.begin());
   std::copy(wall_.position.begin(), wall_.position.end(), points_.begin() + static_cast<std::ptrdiff_t>(nf));
   std::copy(wall_.virtual_position.begin(), wall_.virtual_position.end(),
             points_.begin() + static_cast<std::ptrdiff_t>(nf + nw));
-  const double support = Kernel::support_radius * h_;
-  const double cutoff = std::max({support, r0_fw, r0_ww, attraction.range()});
-  const double support2 = support * support;
-  neighbors_.build(std::span<const Vec2>(points_), cutoff);
+  const double cutoff =
+      std::max({Kernel::support_radius * h_, detail::largest_range(fluid_wall), detail::largest_range(wall_pair)});
+  const std::span<const Vec2> points(points_);
+  neighbors_.build(points, cutoff);
+  detail::cell_pair_pass<Kernel>(neighbors_, points, static_cast<int>(nf), static_cast<int>(nw), h_,
+                                 fluid_.mass.data(), fluid_.velocity.data(), fluid_pair, fluid_wall, wall_pair,
+                                 {fluid_.acceleration.data(), fluid_.density_rate.data(), force_wall_});
 
-  const int n_fluid = static_cast<int>(nf);
-  const int n_wall = static_cast<int>(nw);
-  const bool viscous = params_.viscosity > 0.0;
-  const double inv_z = 1.0 / z;
-  const double mu_sum_over_z = 2.0 * params_.viscosity * inv_z;  // (mu_i + mu_j)/Z, one fluid
-  const KernelGradientFactor<Kernel> grad_factor(h_);
-  // Raw pointers, so that the pair loop reads no member through `this` per pair.
-  const double* const pq = pressure_term_.data();
-  const double* const inv_rho = inverse_density_.data();
-  const double* const mass = fluid_.mass.data();
-  const Vec2* const vel = fluid_.velocity.data();
-  Vec2* const acc = fluid_.acceleration.data();
-  double* const drho = fluid_.density_rate.data();
-  std::vector<Vec2>& fx = force_wall_;
+  // Bonded wall terms (A.2, A.8, A.4) and vertex terms (A.7); A.1 sums them per wall particle.
+  const std::span<const Vec2> wx(wall_.position);
+  detail::wall_bond_pass(wx, std::span<const Vec2>(wall_.velocity),
+                         make_terms<typename Policies::bond_terms>(ctx), force_wall_);
+  detail::wall_vertex_pass(wx, make_terms<typename Policies::vertex_terms>(ctx), force_wall_);
+  for (std::size_t k = 0; k < nw; ++k) wall_.acceleration[k] = force_wall_[k] / wall_.mass;
 
-  neighbors_.for_each_pair(std::span<const Vec2>(points_), [&](int i, int j, const Vec2& x_ij, double r2)
-                                                               TURGOR_ALWAYS_INLINE {
-    if (j < n_fluid) {
-      // fluid-fluid: A.10, A.11, A.15
-      if (r2 >= support2 || r2 <= 0.0) return;
-      const auto ui = static_cast<std::size_t>(i);
-      const auto uj = static_cast<std::size_t>(j);
-      const double f_w = grad_factor(std::sqrt(r2));  // (1/r) dW/dr
-      const Vec2 grad = f_w * x_ij;
-      const Vec2 v_ij = vel[ui] - vel[uj];
-      Vec2 pair = sph::pressure_factor_from_terms(pq[ui], pq[uj], inv_z) * grad;
-      if (viscous)
-        pair += sph::viscous_factor_from_inverses(mu_sum_over_z, inv_rho[ui], inv_rho[uj], f_w) * v_ij;
-      const double m_i = mass[ui], m_j = mass[uj];
-      acc[ui] += m_j * pair;
-      acc[uj] -= m_i * pair;
-      const double vg = v_ij.dot(grad);
-      drho[ui] += m_j * vg;
-      drho[uj] += m_i * vg;
-      return;
-    }
-    if (i < n_fluid) {
-      // fluid i with wall (j < nf + nw) or virtual particle: A.5/A.6, A.19, A.20
-      double f = fluid_wall.factor(r2);
-      if constexpr (Attraction::enabled) f += attraction.factor(r2);
-      if (f == 0.0) return;
-      const Vec2 force = f * x_ij;  // on fluid i
-      const auto ui = static_cast<std::size_t>(i);
-      acc[ui] += force / mass[ui];
-      if (j < n_fluid + n_wall) {
-        fx[static_cast<std::size_t>(j - n_fluid)] -= force;
-      } else {
-        const auto k = static_cast<std::size_t>(j - n_fluid - n_wall);
-        fx[k] -= 0.5 * force;
-        fx[(k + 1) % nw] -= 0.5 * force;
-      }
-      return;
-    }
-    // both wall or virtual: only non-bonded wall-wall repulsion
-    if (j >= n_fluid + n_wall) return;
-    const int a = i - n_fluid, b = j - n_fluid;
-    const int gap = b - a;  // b > a
-    if (gap <= 1 || gap >= n_wall - 1) return;  // bonded neighbours (including the closing bond)
-    const double f = wall_wall.factor(r2);
-    if (f == 0.0) return;
-    fx[static_cast<std::size_t>(a)] += f * x_ij;
-    fx[static_cast<std::size_t>(b)] -= f * x_ij;
-  });
-
-  // Bonded wall forces: Neo-Hookean spring (A.2), contraction (A.8), dashpot (A.4).
-  const bool contract = Contraction::enabled && has_fresh_reference();
-  for (std::size_t k = 0; k < nw; ++k) {
-    const std::size_t j = (k + 1) % nw;
-    const Vec2 d = wall_.position[j] - wall_.position[k];
-    const double len = d.norm();
-    double tension = wall_law_.tension(len / numerics_.segment_length);
-    if constexpr (Contraction::enabled) {
-      if (contract) tension += contraction_.tension(len, fresh_.segment_lengths[k], state_.x_over_x0);
-    }
-    Vec2 f = (tension / len) * d;                          // pulls k toward j
-    f -= damping_ * (wall_.velocity[k] - wall_.velocity[j]);  // dashpot on k
-    fx[k] += f;
-    fx[j] -= f;
-  }
-  // Bending (A.7) at every vertex.
-  if constexpr (Bending::enabled) {
-    for (std::size_t k = 0; k < nw; ++k) {
-      const std::size_t p = (k + nw - 1) % nw, n = (k + 1) % nw;
-      const VertexForces vf = bending_.forces(wall_.position[p], wall_.position[k], wall_.position[n]);
-      fx[p] += vf.previous;
-      fx[k] += vf.middle;
-      fx[n] += vf.next;
-    }
-  }
-  for (std::size_t k = 0; k < nw; ++k) wall_.acceleration[k] = fx[k] / wall_.mass;
-
-  // Mass transfer (A.18) and the density rate (A.14).
-  const double surface = cylinder_surface_area(perimeter, z, std::abs(area));
-  const Transfer transfer(state_.permeability);
-  double driving_pressure = 0.0;  // the cell's mean pressure, unless A.18 is sampled per particle
-  if constexpr (Transfer::enabled) {
-    if (!params_.osmosis_per_particle) {
-      for (std::size_t i = 0; i < nf; ++i) driving_pressure += fluid_.pressure[i];
-      driving_pressure /= static_cast<double>(nf);
-    }
-  }
+  // Per-particle rates: mass transfer (A.18) and the density rate (A.14).
+  const auto particle = make_terms<typename Policies::particle_terms>(ctx);
   for (std::size_t i = 0; i < nf; ++i) {
     double dm = 0.0;
-    if constexpr (Transfer::enabled) {
-      const double p_i = params_.osmosis_per_particle ? fluid_.pressure[i] : driving_pressure;
-      dm = transfer.mass_rate(surface, fluid_.density[i], p_i, state_.osmotic_potential, n_fluid);
+    if constexpr (transfers_mass) {
+      dm = sum_terms<AnyTerm>(particle, 0.0, [&](const auto& t) { return t.mass_rate(i); });
       fluid_.mass_rate[i] = dm;
     }
     fluid_.density_rate[i] =
@@ -655,7 +531,7 @@ void BasicCell<Policies>::compute_rates() {
   }
 }
 
-template <class Policies>
+template <CellPolicies Policies>
 TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   TimeStepLimits t;
   double rho_max = 0.0, v2_max = 0.0, m_f_min = INFINITY, a2_max = 0.0;
@@ -677,10 +553,11 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
     len_min = std::min(len_min, len);
     k_max = std::max(k_max, wall_law_.stiffness(len / numerics_.segment_length, numerics_.segment_length));
   }
-  if constexpr (Contraction::enabled) {
-    if (has_fresh_reference()) k_max += contraction_.stiffness();
+  if constexpr (has_term<typename Policies::bond_terms, WallContraction>) {
+    if (has_fresh_reference()) k_max += numerics_.contraction_stiffness;
   }
-  if constexpr (Bending::enabled) k_max += 8.0 * bending_.stiffness() / (len_min * len_min);
+  if constexpr (has_term<typename Policies::vertex_terms, WallBending>)
+    k_max += 8.0 * numerics_.bending_stiffness / (len_min * len_min);
   t.wall_spring = TimeStepLimits::spring_factor * std::sqrt(wall_.mass / k_max);
   if (damping_ > 0.0) t.dashpot = wall_.mass / (4.0 * damping_);
   const LennardJonesRepulsion contact(numerics_.contact_strength,
@@ -688,7 +565,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   double k_contact = contact.stiffness(0.9);
   k_contact *= std::max(1.0, state_.attraction_strength_ratio);
   t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min, wall_.mass) / k_contact);
-  if constexpr (Transfer::enabled) {
+  if constexpr (has_term<typename Policies::particle_terms, Osmosis>) {
     if (state_.permeability > 0.0 && !fluid_.position.empty()) {
       const double area = std::abs(polygon_area());
       const double surface = cylinder_surface_area(wall_perimeter(), height_, area);

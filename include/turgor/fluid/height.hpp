@@ -42,4 +42,11 @@ struct WallIncompressibleHeight {
   }
 };
 
+/// dZ/dt of the height correction in A.14 (the paper's A.16 term -(rho*/Z^2) dZ/dt), as the
+/// backward difference over the last step: (Z - Z_previous) / dt [m/s], and 0 before the
+/// first step (dt = 0) or when the height did not change.
+[[nodiscard]] inline double height_rate(double z, double z_previous, double dt) noexcept {
+  return dt > 0.0 ? (z - z_previous) / dt : 0.0;
+}
+
 }  // namespace turgor

@@ -24,7 +24,11 @@
 #include "turgor/cell/drying.hpp"
 #include "turgor/cell/relaxation.hpp"
 #include "turgor/core/error.hpp"
+#include "turgor/detail/tissue_loops.hpp"
 #include "turgor/neighbors/cell_list.hpp"
+#include "turgor/terms/cell_contact.hpp"
+#include "turgor/terms/pectin.hpp"
+#include "turgor/terms/term_list.hpp"
 #include "turgor/tissue/case_hardening.hpp"
 #include "turgor/tissue/layout.hpp"
 #include "turgor/tissue/parameters.hpp"
@@ -32,12 +36,23 @@
 
 namespace turgor {
 
-template <class CellPolicies = DefaultCellPolicies>
+/// The paper's tissue terms: pectin springs (A.21) with their dashpots, and cell contact (A.22).
+struct DefaultTissuePolicies {
+  using bond_terms = TermList<PectinSpring, PectinDashpot>;
+  using contact_terms = TermList<CellContactRepulsion>;
+};
+
+/// Every requirement BasicTissue places on its tissue-term bundle.
+template <class P>
+concept TissuePolicies = TermListOn<typename P::bond_terms, acts_on::TissueBond> &&
+                         TermListOn<typename P::contact_terms, acts_on::CellContact>;
+
+template <CellPolicies Policies = DefaultCellPolicies, TissuePolicies TP = DefaultTissuePolicies>
 class BasicTissue {
  public:
-  using CellType = BasicCell<CellPolicies>;
-  using policies = CellPolicies;
-  using Integrator = typename CellPolicies::Integrator;
+  using CellType = BasicCell<Policies>;
+  using policies = Policies;
+  using Integrator = typename Policies::integrator;
 
   /// Builds every cell of `layout` as the initial hexagon of `cell` at its lattice centre.
   /// The layout's pitch must leave the gap g (build it with lattice_pitch(perimeter, g)).
@@ -53,6 +68,7 @@ class BasicTissue {
     const std::size_t nw = cells_.front().wall().size();
     wall_points_.resize(cells_.size() * nw);
     scale_.assign(cells_.size(), 1.0);
+    wall_mass_.assign(cells_.size(), 0.0);
     compute_rates();
   }
 
@@ -270,8 +286,7 @@ class BasicTissue {
   }
   /// gamma_p of the pectin dashpot between a particle of `a` and one of `b` [N s/m].
   [[nodiscard]] double pectin_damping(const CellType& a, const CellType& b) const noexcept {
-    return tissue_.pectin_damping_ratio * 2.0 *
-           std::sqrt(pectin_stiffness_ * std::min(a.wall().mass, b.wall().mass));
+    return PectinDashpot::damping(tissue_.pectin_damping_ratio, pectin_stiffness_, a.wall().mass, b.wall().mass);
   }
   [[nodiscard]] double reference_wall_stiffness() const noexcept {
     return cells_.front().numerics().wall_stiffness;
@@ -348,6 +363,7 @@ class BasicTissue {
   std::vector<Vec2> wall_points_;
   std::vector<double> fresh_area_;  // per cell [m^2], empty until set_fresh_reference
   std::vector<double> scale_;       // per cell: sqrt(A / A_fresh), 1 before the fresh state
+  std::vector<double> wall_mass_;   // per cell: wall particle mass [kg], as of compute_rates
   std::vector<std::exception_ptr> cell_errors_;  // scratch of for_each_cell
   double pectin_stiffness_ = 0.0;
   double contact_strength_ = 0.0;
@@ -355,89 +371,34 @@ class BasicTissue {
   std::size_t steps_ = 0;
 };
 
-template <class CellPolicies>
-void BasicTissue<CellPolicies>::compute_rates() {
+template <CellPolicies Policies, TissuePolicies TP>
+void BasicTissue<Policies, TP>::compute_rates() {
   for_each_cell([](CellType& c) { c.compute_rates(); });
-  const std::size_t nw = cells_.front().wall().size();
   // Length scale of each cell against its relaxed fresh state (1 until that is recorded): the
-  // pectin rest length and the contact length of a pair follow the mean of its two cells,
-  // as every LJ length inside a cell follows D/D0 (DESIGN.md §5.6). A dried state starts
-  // from a tissue rescaled about its centroid; fixed lengths would start it with every bond
-  // compressed to the rescale factor (0.55 g at X/X0 = 0.3) and blew it up.
+  // pectin rest length and the contact length of a pair follow the mean of its two cells.
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     scale_[i] = fresh_area_.empty() ? 1.0
                                     : std::sqrt(std::abs(cells_[i].polygon_area()) / fresh_area_[i]);
+    wall_mass_[i] = cells_[i].wall().mass;
   }
-  // Pectin springs (A.21).
-  for (const PectinBond& b : bonds_) {
-    CellType& ca = cells_[static_cast<std::size_t>(b.cell_a)];
-    CellType& cb = cells_[static_cast<std::size_t>(b.cell_b)];
-    const auto ka = static_cast<std::size_t>(b.particle_a), kb = static_cast<std::size_t>(b.particle_b);
-    const Vec2 d = ca.wall().position[ka] - cb.wall().position[kb];
-    const double len = d.norm();
-    if (!(len > 0.0)) continue;
-    const double rest = b.rest_length * 0.5 * (scale_[static_cast<std::size_t>(b.cell_a)] +
-                                               scale_[static_cast<std::size_t>(b.cell_b)]);
-    const Vec2 f = (-pectin_stiffness_ * (len - rest) / len) * d -
-                   pectin_damping(ca, cb) * (ca.wall().velocity[ka] - cb.wall().velocity[kb]);  // on a
-    ca.wall().acceleration[ka] += f / ca.wall().mass;
-    cb.wall().acceleration[kb] -= f / cb.wall().mass;
+  const TissueTermContext ctx{bonds_, scale_, wall_mass_, pectin_stiffness_, tissue_.pectin_damping_ratio,
+                              contact_strength_, tissue_.pectin_thickness};
+  detail::tissue_bond_pass(cells_, std::span<const PectinBond>(bonds_), make_terms<typename TP::bond_terms>(ctx));
+  if constexpr (TP::contact_terms::size > 0) {
+    if (contact_strength_ <= 0.0) return;
+    const double max_scale = *std::max_element(scale_.begin(), scale_.end());
+    for_each_term(make_terms<typename TP::contact_terms>(ctx), [&](const auto& term) {
+      detail::cell_contact_pass(cells_, term, max_scale, wall_search_, wall_points_);
+    });
   }
-  // Cell-cell contact (A.22): LJ repulsion between a wall particle and the nearest point of
-  // each wall segment of another cell. Point-to-segment distance (not particle-to-particle) so
-  // that a wall cannot slip between the particles of another: with point pairs only, the
-  // shared walls of a coarse (48-particle) tissue passed through each other. One search over
-  // all wall particles with cutoff g + the longest segment finds every particle within g of
-  // a segment through the pair (particle, segment start).
-  if (contact_strength_ <= 0.0) return;
-  const std::size_t nc = cells_.size();
-  double longest = 0.0;
-  for (std::size_t i = 0; i < nc; ++i) {
-    const auto& w = cells_[i].wall();
-    std::copy(w.position.begin(), w.position.end(), wall_points_.begin() + static_cast<std::ptrdiff_t>(i * nw));
-    for (std::size_t k = 0; k < nw; ++k)
-      longest = std::max(longest, (w.position[(k + 1) % nw] - w.position[k]).squaredNorm());
-  }
-  const double g = tissue_.pectin_thickness;
-  const double max_scale = *std::max_element(scale_.begin(), scale_.end());
-  wall_search_.build(std::span<const Vec2>(wall_points_.data(), nc * nw),
-                     g * max_scale + std::sqrt(longest));
-  // Particle p of cell cp against segment (s, s+1) of cell cs.
-  const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) {
-    CellType& a = cells_[cp];
-    CellType& b = cells_[cs];
-    const Vec2& x = a.wall().position[p];
-    const Vec2& s0 = b.wall().position[s];
-    const Vec2& s1 = b.wall().position[(s + 1) % nw];
-    const Vec2 e = s1 - s0;
-    const double t = std::clamp((x - s0).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    if (t <= 0.0) return;  // nearest point is the segment start: the previous segment's end
-    const Vec2 d = x - (s0 + t * e);
-    const double r0 = g * 0.5 * (scale_[cp] + scale_[cs]);
-    const double r2 = d.squaredNorm();
-    if (r2 >= r0 * r0 || r2 <= 0.0) return;
-    const double f = contact_strength_ * turgor::detail::lj84(r0, r2);
-    const Vec2 force = f * d;  // on the particle; the reaction acts at the nearest point
-    a.wall().acceleration[p] += force / a.wall().mass;
-    b.wall().acceleration[s] -= ((1.0 - t) / b.wall().mass) * force;
-    b.wall().acceleration[(s + 1) % nw] -= (t / b.wall().mass) * force;
-  };
-  wall_search_.for_each_pair(std::span<const Vec2>(wall_points_.data(), nc * nw),
-                             [&](int i, int j, const Vec2&, double) {
-    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-    const std::size_t ci = ui / nw, cj = uj / nw;
-    if (ci == cj) return;  // same cell: its own non-bonded repulsion handles it
-    contact(ci, ui % nw, cj, uj % nw);
-    contact(cj, uj % nw, ci, ui % nw);
-  });
 }
 
 /// The paper's tissue of paper cells.
 using Tissue = BasicTissue<DefaultCellPolicies>;
 
 /// E_ref of a tissue: the sum of its cells' (relaxation.hpp).
-template <class CellPolicies>
-[[nodiscard]] double reference_energy(const BasicTissue<CellPolicies>& t) {
+template <CellPolicies Policies, TissuePolicies TP>
+[[nodiscard]] double reference_energy(const BasicTissue<Policies, TP>& t) {
   double e = 0.0;
   for (const auto& c : t.cells()) e += reference_energy(c);
   return e;

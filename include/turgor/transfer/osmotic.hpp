@@ -23,7 +23,6 @@ namespace turgor {
 
 class OsmoticMassTransfer {
  public:
-  static constexpr bool enabled = true;
   static constexpr const char* name = "osmotic";
 
   /// \param permeability L_p [m Pa^-1 s^-1], >= 0 (0 switches the flow off at run time).
@@ -41,17 +40,6 @@ class OsmoticMassTransfer {
 
  private:
   double lp_;
-};
-
-/// No mass transfer: the fluid mass is fixed and the term costs nothing.
-struct NoMassTransfer {
-  static constexpr bool enabled = false;
-  static constexpr const char* name = "none";
-  explicit NoMassTransfer(double /*permeability*/ = 0.0) noexcept {}
-  [[nodiscard]] double mass_rate(double, double, double, double, int) const noexcept {
-    return 0.0;
-  }
-  [[nodiscard]] double permeability() const noexcept { return 0.0; }
 };
 
 }  // namespace turgor

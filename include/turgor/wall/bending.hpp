@@ -39,7 +39,6 @@ struct VertexForces {
 
 class TangentBending {
  public:
-  static constexpr bool enabled = true;
   static constexpr double max_half_angle = 1.5;  ///< clamp of |dtheta/2| [rad]
 
   /// \param stiffness k_b [N m] >= 0; \param reference_angle theta_ref [rad].
@@ -79,16 +78,6 @@ class TangentBending {
  private:
   double kb_;
   double theta_ref_;
-};
-
-/// No bending: compiled away.
-struct NoBending {
-  static constexpr bool enabled = false;
-  NoBending(double = 0.0, double = 0.0) noexcept {}
-  [[nodiscard]] VertexForces forces(const Vec2&, const Vec2&, const Vec2&) const noexcept {
-    return {Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};
-  }
-  [[nodiscard]] double stiffness() const noexcept { return 0.0; }
 };
 
 }  // namespace turgor

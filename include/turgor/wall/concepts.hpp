@@ -22,10 +22,4 @@ concept PairForce = requires(const T& p, double r2) {
   { p.range() } -> std::same_as<double>;
 };
 
-/// An optional wall term: `enabled` lets a cell compile it away.
-template <class T>
-concept OptionalTerm = requires {
-  { T::enabled } -> std::convertible_to<bool>;
-};
-
 }  // namespace turgor

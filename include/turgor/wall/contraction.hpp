@@ -14,7 +14,6 @@ namespace turgor {
 
 class LinearContraction {
  public:
-  static constexpr bool enabled = true;
   /// \param stiffness k_wc [N/m] >= 0; \param ratio a/b in [0, 1].
   LinearContraction(double stiffness, double ratio) : kwc_(stiffness), ratio_(ratio) {
     detail::require_non_negative("wall contraction stiffness k_wc [N/m]", stiffness);
@@ -34,16 +33,6 @@ class LinearContraction {
  private:
   double kwc_;
   double ratio_;
-};
-
-/// No contraction: compiled away.
-struct NoContraction {
-  static constexpr bool enabled = false;
-  NoContraction(double = 0.0, double = 0.0) noexcept {}
-  [[nodiscard]] double tension(double, double, double) const noexcept { return 0.0; }
-  [[nodiscard]] double rest_length(double l, double) const noexcept { return l; }
-  [[nodiscard]] double stiffness() const noexcept { return 0.0; }
-  [[nodiscard]] double ratio() const noexcept { return 0.0; }
 };
 
 }  // namespace turgor

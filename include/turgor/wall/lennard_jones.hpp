@@ -57,7 +57,6 @@ class LennardJonesRepulsion {
 
 class LennardJonesAttraction {
  public:
-  static constexpr bool enabled = true;
   /// \param strength f0a [N m] >= 0; \param length ra [m] > 0; \param cutoff rc [m] > ra.
   LennardJonesAttraction(double strength, double length, double cutoff)
       : f0_(strength), ra_(length), rc_(cutoff) {
@@ -77,15 +76,6 @@ class LennardJonesAttraction {
 
  private:
   double f0_, ra_, rc_;
-};
-
-/// No fluid-wall attraction: compiled away.
-struct NoAttraction {
-  static constexpr bool enabled = false;
-  NoAttraction(double = 0, double = 1, double = 2) noexcept {}
-  [[nodiscard]] double factor(double) const noexcept { return 0.0; }
-  [[nodiscard]] double range() const noexcept { return 0.0; }
-  [[nodiscard]] double strength() const noexcept { return 0.0; }
 };
 
 }  // namespace turgor

@@ -1,4 +1,4 @@
-#include "turgor/fluid/fluid_block.hpp"
+#include "fluid_block.hpp"
 
 #include <doctest/doctest.h>
 

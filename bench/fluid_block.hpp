@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// A weakly compressible SPH box: the scene every SPH code can run, so that turgor's cost per
-/// particle-step can be set beside other codes' (bench/fluid_block.cpp).
+/// particle-step can be set beside other codes' (bench/fluid_block.cpp). A benchmark fixture,
+/// not part of the library: a fluid made of the cell's own terms (turgor/terms/) evaluated by
+/// the library's loop layer (turgor/detail/), in either of its two pair loops.
 ///
 /// N = side^2 fluid particles start on a square lattice of spacing dx filling [0, L]^2,
 /// L = side dx (particle (i, j) at ((i + 1/2) dx, (j + 1/2) dx)), each displaced by a uniform
@@ -11,7 +13,7 @@
 /// cell's fluid-wall law (A.6, LJ 8-4, r0 = 0.5 dx, f0 = P_w dx Z r0): the outermost lattice
 /// row sits exactly r0 from the wall, so the unperturbed block feels no wall force.
 ///
-/// Rates are the cell's (turgor/fluid/sph.hpp) with the quartic kernel and the Tait EOS
+/// Rates are the cell's (turgor/terms/pressure_gradient.hpp, viscosity.hpp, continuity.hpp) with the quartic kernel and the Tait EOS
 /// (P = P_b + K((rho/rho0)^7 - 1), P_b the background pressure, default 0):
 ///   a_i        = sum_j m_j [ s_ij grad_i W_ij + v_ij (mu_i + mu_j)/(rho_i rho_j) (1/Z)(1/r) dW/dr ]
 ///                + sum_walls f(r) x_iw / m_i
@@ -33,9 +35,15 @@
 #include <cstddef>
 #include <random>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "turgor/cell/time_step.hpp"
+#include "turgor/detail/cell_pair_loop.hpp"
+#include "turgor/detail/gather_pair_loop.hpp"
+#include "turgor/terms/continuity.hpp"
+#include "turgor/terms/pressure_gradient.hpp"
+#include "turgor/terms/viscosity.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/fluid/sph.hpp"
@@ -242,13 +250,14 @@ class FluidBlock {
   std::vector<Vec2> points_;  // fluid positions (copied each step), then the fixed wall ring
   GatherVerletList gather_;
   VerletList pairs_;
+  std::vector<double> mass_array_;  // the pairs loop's per-particle masses (all m)
+  std::vector<Vec2> wall_force_;    // the pairs loop's wall reactions (unused: the ring is fixed)
   double time_ = 0.0;
   std::size_t steps_ = 0;
 };
 
 inline void FluidBlock::compute_rates() {
   const std::size_t nf = position_.size();
-  const int n_fluid = static_cast<int>(nf);
   const auto n = static_cast<std::ptrdiff_t>(nf);
   const bool parallel = p_.loop == FluidBlockLoop::gather;
   (void)parallel;
@@ -263,102 +272,41 @@ inline void FluidBlock::compute_rates() {
     points_[i] = position_[i];
   }
   const double support = QuarticKernel::support_radius * h_;
-  const double support2 = support * support;
   const std::span<const Vec2> pts(points_);
   const double cutoff = std::max(support, r0_);
-  if (p_.loop == FluidBlockLoop::gather)
-    gather_.build(pts, nf, cutoff);
-  else
-    pairs_.build(pts, cutoff);
 
-  const KernelGradientFactor<QuarticKernel> grad_factor(h_);
+  // The cell's own terms (A.10, A.11, A.15; A.19 for the wall), built from this block's state.
   const double z = p_.height;
   const double inv_z = 1.0 / z;
-  const bool viscous = p_.viscosity > 0.0;
-  const double mu_sum_over_z = 2.0 * p_.viscosity * inv_z;
+  const std::tuple<PressureGradient, Viscosity, Continuity> fluid_pair{
+      PressureGradient{pressure_term_.data(), inv_z},
+      Viscosity{inverse_density_.data(), 2.0 * p_.viscosity * inv_z, p_.viscosity > 0.0}, Continuity{}};
+  const std::tuple<LennardJonesRepulsion> fluid_wall{wall_law_};
   const double m = mass_;
-  const double inv_m = 1.0 / mass_;
-  const LennardJonesRepulsion wall = wall_law_;
-  const Vec2* vel = velocity_.data();
   const double* rho = density_.data();
-  const double* pq = pressure_term_.data();
-  const double* inv_rho = inverse_density_.data();
-  // The pair term of fluid j on fluid i (A.10, A.11, A.15) in the division-free form of
-  // sph.hpp: returns the acceleration factor (before m_j) and v_ij . grad_i W.
-  const auto fluid_pair = [&](std::size_t i, std::size_t j, const Vec2& x_ij, double r2, Vec2& pair,
-                              double& vg) {
-    const double f_w = grad_factor(std::sqrt(r2));  // (1/r) dW/dr
-    const Vec2 grad = f_w * x_ij;
-    const Vec2 v_ij = vel[i] - vel[j];
-    pair = sph::pressure_factor_from_terms(pq[i], pq[j], inv_z) * grad;
-    if (viscous) pair += sph::viscous_factor_from_inverses(mu_sum_over_z, inv_rho[i], inv_rho[j], f_w) * v_ij;
-    vg = v_ij.dot(grad);
-  };
 
   if (p_.loop == FluidBlockLoop::gather) {
-    // Written out rather than through for_each_neighbor_of, so that the row's sums stay in
-    // registers: the same pairs in the same (ascending) order. A row lists the fluid
-    // neighbours first (indices below nf), then the wall particles.
-    const Vec2* x = points_.data();
+    gather_.build(pts, nf, cutoff);
     Vec2* acc_out = acceleration_.data();
     double* drho_out = density_rate_.data();
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
-#endif
-    for (std::ptrdiff_t s = 0; s < n; ++s) {
-      const auto i = static_cast<std::size_t>(s);
-      const std::span<const int> row = gather_.candidates(i);
-      const Vec2 x_i = x[i];
-      // Every fluid particle has the mass m, so the fluid sums take m once, at the end.
-      Vec2 sum_pair = Vec2::Zero();
-      double sum_vg = 0.0;
-      std::size_t k = 0;
-      for (; k < row.size() && row[k] < n_fluid; ++k) {
-        const auto j = static_cast<std::size_t>(row[k]);
-        const Vec2 x_ij = x_i - x[j];
-        const double r2 = x_ij.squaredNorm();
-        if (r2 >= support2 || r2 <= 0.0) continue;
-        Vec2 pair;
-        double vg = 0.0;
-        fluid_pair(i, j, x_ij, r2, pair, vg);
-        sum_pair += pair;
-        sum_vg += vg;
-      }
-      Vec2 a = m * sum_pair;
-      const double d = m * sum_vg;
-      for (; k < row.size(); ++k) {
-        const Vec2 x_ij = x_i - x[static_cast<std::size_t>(row[k])];
-        const double f = wall.factor(x_ij.squaredNorm());  // zero beyond r0
-        if (f != 0.0) a += (f * inv_m) * x_ij;
-      }
-      acc_out[i] = a;
-      drho_out[i] = sph::density_rate(rho[i], m, z, d, 0.0, 0.0);
-    }
+    detail::gather_pair_pass<QuarticKernel>(gather_, pts, nf, h_, m, velocity_.data(), fluid_pair, fluid_wall,
+                                            [&](std::size_t i, const Vec2& a, double d) {
+                                              acc_out[i] = a;
+                                              drho_out[i] = sph::density_rate(rho[i], m, z, d, 0.0, 0.0);
+                                            });
     return;
   }
 
+  pairs_.build(pts, cutoff);
   for (std::size_t i = 0; i < nf; ++i) {
     acceleration_[i].setZero();
     density_rate_[i] = 0.0;
   }
-  pairs_.for_each_pair(pts, [&](int i, int j, const Vec2& x_ij, double r2) {
-    if (i >= n_fluid) return;  // wall-wall (i < j, so j is a wall particle too)
-    const auto ui = static_cast<std::size_t>(i);
-    if (j < n_fluid) {
-      if (r2 >= support2 || r2 <= 0.0) return;
-      const auto uj = static_cast<std::size_t>(j);
-      Vec2 pair;
-      double vg = 0.0;
-      fluid_pair(ui, uj, x_ij, r2, pair, vg);
-      acceleration_[ui] += m * pair;
-      acceleration_[uj] -= m * pair;
-      density_rate_[ui] += m * vg;
-      density_rate_[uj] += m * vg;
-      return;
-    }
-    const double f = wall.factor(r2);
-    if (f != 0.0) acceleration_[ui] += (f * inv_m) * x_ij;
-  });
+  mass_array_.assign(nf, m);
+  wall_force_.assign(points_.size() - nf, Vec2::Zero());  // the ring is fixed: reactions unused
+  detail::cell_pair_pass<QuarticKernel>(pairs_, pts, static_cast<int>(nf), static_cast<int>(points_.size() - nf), h_,
+                                        mass_array_.data(), velocity_.data(), fluid_pair, fluid_wall, std::tuple<>{},
+                                        {acceleration_.data(), density_rate_.data(), wall_force_});
   for (std::size_t i = 0; i < nf; ++i)
     density_rate_[i] = sph::density_rate(rho[i], m, z, density_rate_[i], 0.0, 0.0);
 }

@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// The loop layer, part 3: the terms between the cells of a tissue (internal).
+///
+/// Tissue bonds (A.21): the bond evaluation of wall_loops.hpp on each pectin bond, with
+/// d = x_b - x_a, the force on a and its opposite on b, applied as accelerations.
+/// Cell contact (A.22): one search over every cell's wall particles with cutoff g max(scale) +
+/// the longest segment finds each particle within reach of a segment through the pair
+/// (particle, segment start); the term's force acts on the particle and its reaction at the
+/// segment's nearest point, split over the segment's ends by the lever rule.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "turgor/core/types.hpp"
+#include "turgor/detail/wall_loops.hpp"
+#include "turgor/tissue/layout.hpp"
+
+namespace turgor::detail {
+
+/// Adds the tissue-bond terms' accelerations to the cells' wall particles.
+template <class Cell, class BondTerms>
+void tissue_bond_pass(std::vector<Cell>& cells, std::span<const PectinBond> bonds, const BondTerms& terms) {
+  if constexpr (std::tuple_size_v<BondTerms> > 0) {
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      const PectinBond& b = bonds[k];
+      auto& wa = cells[static_cast<std::size_t>(b.cell_a)].wall();
+      auto& wb = cells[static_cast<std::size_t>(b.cell_b)].wall();
+      const auto pa = static_cast<std::size_t>(b.particle_a), pb = static_cast<std::size_t>(b.particle_b);
+      const Vec2 d = wb.position[pb] - wa.position[pa];
+      const double len = d.norm();
+      if (!(len > 0.0)) continue;
+      const Vec2 f = bond_force(terms, k, d, len, wa.velocity[pa] - wb.velocity[pb]);  // on a
+      wa.acceleration[pa] += f / wa.mass;
+      wb.acceleration[pb] -= f / wb.mass;
+    }
+  }
+}
+
+/// Adds the cell-contact term's accelerations (one term: CellContactRepulsion's interface).
+/// `points` is scratch for every cell's wall positions; `search` a NeighborSearch.
+template <class Cell, class ContactTerm, class Search>
+void cell_contact_pass(std::vector<Cell>& cells, const ContactTerm& term, double max_scale, Search& search,
+                       std::vector<Vec2>& points) {
+  const std::size_t nc = cells.size();
+  const std::size_t nw = cells.front().wall().size();
+  double longest = 0.0;
+  for (std::size_t i = 0; i < nc; ++i) {
+    const auto& w = cells[i].wall();
+    std::copy(w.position.begin(), w.position.end(), points.begin() + static_cast<std::ptrdiff_t>(i * nw));
+    for (std::size_t k = 0; k < nw; ++k)
+      longest = std::max(longest, (w.position[(k + 1) % nw] - w.position[k]).squaredNorm());
+  }
+  const std::span<const Vec2> pts(points.data(), nc * nw);
+  search.build(pts, term.thickness * max_scale + std::sqrt(longest));
+  // Particle p of cell cp against segment (s, s+1) of cell cs.
+  const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) {
+    auto& a = cells[cp].wall();
+    auto& b = cells[cs].wall();
+    const Vec2& x = a.position[p];
+    const Vec2& s0 = b.position[s];
+    const Vec2& s1 = b.position[(s + 1) % nw];
+    const Vec2 e = s1 - s0;
+    const double t = std::clamp((x - s0).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    if (t <= 0.0) return;  // nearest point is the segment start: the previous segment's end
+    const Vec2 d = x - (s0 + t * e);
+    const double r0 = term.contact_length(cp, cs);
+    const double r2 = d.squaredNorm();
+    if (r2 >= r0 * r0 || r2 <= 0.0) return;
+    const double f = term.factor(r2, r0);
+    const Vec2 force = f * d;  // on the particle; the reaction acts at the nearest point
+    a.acceleration[p] += force / a.mass;
+    b.acceleration[s] -= ((1.0 - t) / b.mass) * force;
+    b.acceleration[(s + 1) % nw] -= (t / b.mass) * force;
+  };
+  search.for_each_pair(pts, [&](int i, int j, const Vec2&, double) {
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+    const std::size_t ci = ui / nw, cj = uj / nw;
+    if (ci == cj) return;  // same cell: its own non-bonded repulsion handles it
+    contact(ci, ui % nw, cj, uj % nw);
+    contact(cj, uj % nw, ci, ui % nw);
+  });
+}
+
+}  // namespace turgor::detail

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// What a cell's terms may read when they are built for one rate evaluation.
+///
+/// BasicCell::compute_rates fills one CellTermContext after its geometry pass (area, A.12
+/// smoothing length, A.17 height) and its particle pass (A.13 pressures), then builds every
+/// term of its lists from it (`Term::make(ctx)`); the loops of turgor/detail/ evaluate them.
+#include <span>
+
+#include "turgor/cell/parameters.hpp"
+#include "turgor/cell/particles.hpp"
+#include "turgor/cell/state.hpp"
+
+namespace turgor {
+
+struct CellTermContext {
+  const CellParameters& parameters;
+  const DerivedNumerics& numerics;
+  const CellState& state;
+  const FreshReference& fresh;  ///< segment_lengths empty until the fresh state is recorded
+  const FluidParticles& fluid;
+  double length_scale;      ///< D / D0 of A.12: every LJ length follows it
+  double damping;           ///< gamma of A.4 [N s/m]
+  double smoothing_length;  ///< h [m] (A.12)
+  double height;            ///< Z [m] (A.17)
+  double inverse_height;    ///< 1 / Z [1/m]
+  double perimeter;         ///< wall polygon perimeter [m]
+  double area;              ///< |wall polygon area| [m^2]
+  std::span<const double> pressure_term;    ///< P/rho^2 per fluid particle (A.10)
+  std::span<const double> inverse_density;  ///< 1/rho per fluid particle (A.11)
+
+  [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh.segment_lengths.empty(); }
+};
+
+}  // namespace turgor

@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// The view of one SPH pair that fluid-pair terms (A.10, A.11, A.15) are evaluated on, and
+/// their two roles.
+///
+/// The loop computes the kernel-gradient factor F = (1/r) dW/dr once per pair, division free
+/// (KernelGradientFactor), and hands every fluid-pair term the same view. A *momentum* term
+/// returns the pair's acceleration factor: a_i += m_j value and a_j -= m_i value, so momentum
+/// is conserved. A *continuity* term returns the rate of the 2-D density: d rho*_i/dt +=
+/// m_j value and d rho*_j/dt += m_i value.
+#include <concepts>
+#include <cstddef>
+#include <type_traits>
+
+#include "turgor/core/types.hpp"
+#include "turgor/terms/term_list.hpp"
+
+namespace turgor {
+
+struct SphPair {
+  std::size_t i, j;    ///< fluid particle indices
+  double grad_factor;  ///< F = (1/r) dW/dr [1/m^4]
+  Vec2 grad;           ///< grad_i W_ij = F x_ij [1/m^3]
+  Vec2 v_ij;           ///< v_i - v_j [m/s]
+};
+
+template <class T>
+concept MomentumPairTerm = TermOn<T, acts_on::FluidPair> && requires(const T& t, const SphPair& p) {
+  { t.acceleration(p) } -> std::same_as<Vec2>;
+};
+
+template <class T>
+concept ContinuityPairTerm = TermOn<T, acts_on::FluidPair> && requires(const T& t, const SphPair& p) {
+  { t.density_rate(p) } -> std::same_as<double>;
+};
+
+template <class T>
+struct IsMomentumPairTerm : std::bool_constant<MomentumPairTerm<T>> {};
+template <class T>
+struct IsContinuityPairTerm : std::bool_constant<ContinuityPairTerm<T>> {};
+
+}  // namespace turgor
