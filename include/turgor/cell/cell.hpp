@@ -30,6 +30,7 @@
 #include "turgor/detail/cell_pair_loop.hpp"
 #include "turgor/detail/wall_loops.hpp"
 #include "turgor/fluid/height.hpp"
+#include "turgor/fwd.hpp"
 #include "turgor/fluid/smoothing_length.hpp"
 #include "turgor/fluid/sph.hpp"
 #include "turgor/geometry/polygon.hpp"
@@ -39,7 +40,7 @@
 
 namespace turgor {
 
-template <CellPolicies Policies = DefaultCellPolicies>
+template <CellPolicies Policies>
 class BasicCell {
  public:
   using policies = Policies;
@@ -238,35 +239,16 @@ class BasicCell {
     visit_state(ar);
   }
   /// Rebuilds a cell from a reader positioned at its parameters: the constructor derives the
-  /// constants exactly as for the saved cell, then the saved state replaces the initial one.
+  /// constants exactly as for the saved cell, then the saved state replaces the initial one
+  /// (cell/cell_checkpoint.hpp).
   template <class Reader>
-  [[nodiscard]] static BasicCell from_checkpoint(Reader& r) {
-    CellParameters p;
-    visit_fields(r, p);
-    try {
-      p.validate();
-    } catch (const ParameterError& e) {
-      r.fail(std::string("invalid parameter: ") + e.what());
-    }
-    BasicCell c(p);
-    c.visit_state(r);
-    const std::size_t nf = c.fluid_.size(), nw = c.wall_.size();
-    const auto bad_size = [&](std::size_t n, std::size_t expected) { return n != expected; };
-    if (nf < 3 || bad_size(c.fluid_.velocity.size(), nf) || bad_size(c.fluid_.acceleration.size(), nf) ||
-        bad_size(c.fluid_.density.size(), nf) || bad_size(c.fluid_.density_rate.size(), nf) ||
-        bad_size(c.fluid_.mass.size(), nf) || bad_size(c.fluid_.mass_rate.size(), nf) ||
-        bad_size(c.fluid_.pressure.size(), nf))
-      r.fail("fluid arrays of unequal length");
-    if (nw != static_cast<std::size_t>(p.wall_particles) || bad_size(c.wall_.velocity.size(), nw) ||
-        bad_size(c.wall_.acceleration.size(), nw) || bad_size(c.wall_.virtual_position.size(), nw) ||
-        (!c.fresh_.segment_lengths.empty() && bad_size(c.fresh_.segment_lengths.size(), nw)))
-      r.fail("wall arrays do not match wall_particles = " + std::to_string(p.wall_particles));
-    c.points_.resize(nf + 2 * nw);
-    return c;
-  }
+  [[nodiscard]] static BasicCell from_checkpoint(Reader& r);
 
   // ---- diagnostics ---------------------------------------------------------------------
   /// Signed shoelace area of the wall polygon [m^2] (positive: counter-clockwise).
+  /// Its own shoelace sum, not geometry's origin-shifted one: the cell's trajectory depends on
+  /// these bits (length scale, h, height), and the shifted form moved a 23-cell tissue's
+  /// positions by 1.5e-8 m in 500 steps (docs/decisions.md "Wall area").
   [[nodiscard]] double polygon_area() const noexcept {
     double a = 0.0;
     const std::size_t n = wall_.size();
@@ -274,10 +256,7 @@ class BasicCell {
     return 0.5 * a;
   }
   [[nodiscard]] double wall_perimeter() const noexcept {
-    double p = 0.0;
-    const std::size_t n = wall_.size();
-    for (std::size_t k = 0; k < n; ++k) p += (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
-    return p;
+    return geometry::detail::perimeter_unchecked(std::span<const Vec2>(wall_.position));
   }
   [[nodiscard]] geometry::ShapeMetrics shape() const {
     return geometry::measure(std::span<const Vec2>(wall_.position));
@@ -373,66 +352,10 @@ class BasicCell {
   }
 
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.
-  [[noreturn]] void throw_instability() const {
-    std::ostringstream msg;
-    msg.precision(6);
-    msg << "turgor: cell state became non-finite at step " << steps_ << " (t = " << time_
-        << " s): ";
-    const auto bad = [](const Vec2& v) { return !std::isfinite(v.x()) || !std::isfinite(v.y()); };
-    for (std::size_t k = 0; k < wall_.size(); ++k) {
-      if (bad(wall_.position[k])) {
-        msg << "wall particle " << k << " position = (" << wall_.position[k].x() << ", "
-            << wall_.position[k].y() << ")";
-        throw InstabilityError(msg.str());
-      }
-    }
-    for (std::size_t i = 0; i < fluid_.size(); ++i) {
-      if (bad(fluid_.position[i]) || !std::isfinite(fluid_.density[i])) {
-        msg << "fluid particle " << i << " position = (" << fluid_.position[i].x() << ", "
-            << fluid_.position[i].y() << "), density = " << fluid_.density[i];
-        throw InstabilityError(msg.str());
-      }
-    }
-    msg << "the wall polygon area is " << polygon_area() << " m^2 (the wall folded onto itself)";
-    throw InstabilityError(msg.str());
-  }
+  [[noreturn]] void throw_instability() const;
 
   template <class Archive>
-  void visit_state(Archive& ar) {
-    ar("state.x_over_x0", state_.x_over_x0);
-    ar("state.turgor", state_.turgor);
-    ar("state.osmotic_potential", state_.osmotic_potential);
-    ar("state.permeability", state_.permeability);
-    ar("state.attraction_strength_ratio", state_.attraction_strength_ratio);
-    ar("state.attraction_cutoff_ratio", state_.attraction_cutoff_ratio);
-    ar("fresh.segment_lengths", fresh_.segment_lengths);
-    ar("fresh.fluid_mass", fresh_.fluid_mass);
-    ar("fresh.wall_particle_mass", fresh_.wall_particle_mass);
-    ar("fresh.area", fresh_.area);
-    ar("fresh.volume", fresh_.volume);
-    ar("fluid.position", fluid_.position);
-    ar("fluid.velocity", fluid_.velocity);
-    ar("fluid.acceleration", fluid_.acceleration);
-    ar("fluid.density", fluid_.density);
-    ar("fluid.density_rate", fluid_.density_rate);
-    ar("fluid.mass", fluid_.mass);
-    ar("fluid.mass_rate", fluid_.mass_rate);
-    ar("fluid.pressure", fluid_.pressure);
-    ar("wall.position", wall_.position);
-    ar("wall.velocity", wall_.velocity);
-    ar("wall.acceleration", wall_.acceleration);
-    ar("wall.virtual_position", wall_.virtual_position);
-    ar("wall.mass", wall_.mass);
-    ar("damping", damping_);
-    ar("initial_diameter", initial_diameter_);
-    ar("height", height_);
-    ar("previous_height", previous_height_);
-    ar("smoothing_length", h_);
-    ar("length_scale", length_scale_);
-    ar("last_dt", last_dt_);
-    ar("time", time_);
-    ar("steps", steps_);
-  }
+  void visit_state(Archive& ar);
 
   CellParameters params_;
   DerivedNumerics numerics_;
@@ -459,126 +382,8 @@ class BasicCell {
   std::size_t steps_ = 0;
 };
 
-template <CellPolicies Policies>
-void BasicCell<Policies>::compute_rates() {
-  const std::size_t nf = fluid_.size();
-  const std::size_t nw = wall_.size();
-
-  // Geometry of the wall: area, diameter, smoothing length (A.12), height (A.17), dZ/dt (A.16).
-  const double area = polygon_area();
-  const double perimeter = wall_perimeter();
-  const double diameter = std::sqrt(4.0 * std::abs(area) / pi);
-  if (!std::isfinite(diameter) || !(diameter > 0.0)) throw_instability();
-  length_scale_ = turgor::length_scale(diameter, initial_diameter_);
-  h_ = length_scale_ * numerics_.smoothing_length;  // A.12
-  const double lambda_mean = perimeter / (static_cast<double>(nw) * numerics_.segment_length);
-  height_ = typename Policies::height_law{}.height(lambda_mean, params_.height);
-  const double z = height_;
-  const double z_rate = height_rate(height_, previous_height_, last_dt_);
-  previous_height_ = height_;
-
-  // Particle pass: pressures (A.13) and the per-particle factors of the pair terms.
-  if (pressure_term_.size() != nf) {
-    pressure_term_.resize(nf);
-    inverse_density_.resize(nf);
-  }
-  for (std::size_t i = 0; i < nf; ++i) {
-    fluid_.pressure[i] = eos_.pressure(fluid_.density[i], state_.turgor);
-    pressure_term_[i] = sph::pressure_term(fluid_.pressure[i], fluid_.density[i]);
-    inverse_density_[i] = 1.0 / fluid_.density[i];
-    fluid_.acceleration[i].setZero();
-    fluid_.density_rate[i] = 0.0;  // accumulates d rho*/dt first
-  }
-  for (std::size_t k = 0; k < nw; ++k) {
-    wall_.virtual_position[k] = 0.5 * (wall_.position[k] + wall_.position[(k + 1) % nw]);
-    force_wall_[k].setZero();
-  }
-
-  // The terms of this evaluation, and one search over fluid, wall and virtual particles.
-  const CellTermContext ctx = term_context(perimeter, std::abs(area));
-  const auto fluid_pair = make_terms<typename Policies::fluid_pair_terms>(ctx);
-  const auto fluid_wall = make_terms<typename Policies::fluid_wall_terms>(ctx);
-  const auto wall_pair = make_terms<typename Policies::wall_pair_terms>(ctx);
-  std::copy(fluid_.position.begin(), fluid_.position.end(), points_.begin());
-  std::copy(wall_.position.begin(), wall_.position.end(), points_.begin() + static_cast<std::ptrdiff_t>(nf));
-  std::copy(wall_.virtual_position.begin(), wall_.virtual_position.end(),
-            points_.begin() + static_cast<std::ptrdiff_t>(nf + nw));
-  const double cutoff =
-      std::max({Kernel::support_radius * h_, detail::largest_range(fluid_wall), detail::largest_range(wall_pair)});
-  const std::span<const Vec2> points(points_);
-  neighbors_.build(points, cutoff);
-  detail::cell_pair_pass<Kernel>(neighbors_, points, static_cast<int>(nf), static_cast<int>(nw), h_,
-                                 fluid_.mass.data(), fluid_.velocity.data(), fluid_pair, fluid_wall, wall_pair,
-                                 {fluid_.acceleration.data(), fluid_.density_rate.data(), force_wall_});
-
-  // Bonded wall terms (A.2, A.8, A.4) and vertex terms (A.7); A.1 sums them per wall particle.
-  const std::span<const Vec2> wx(wall_.position);
-  detail::wall_bond_pass(wx, std::span<const Vec2>(wall_.velocity),
-                         make_terms<typename Policies::bond_terms>(ctx), force_wall_);
-  detail::wall_vertex_pass(wx, make_terms<typename Policies::vertex_terms>(ctx), force_wall_);
-  for (std::size_t k = 0; k < nw; ++k) wall_.acceleration[k] = force_wall_[k] / wall_.mass;
-
-  // Per-particle rates: mass transfer (A.18) and the density rate (A.14).
-  const auto particle = make_terms<typename Policies::particle_terms>(ctx);
-  for (std::size_t i = 0; i < nf; ++i) {
-    double dm = 0.0;
-    if constexpr (transfers_mass) {
-      dm = sum_terms<AnyTerm>(particle, 0.0, [&](const auto& t) { return t.mass_rate(i); });
-      fluid_.mass_rate[i] = dm;
-    }
-    fluid_.density_rate[i] =
-        sph::density_rate(fluid_.density[i], fluid_.mass[i], z, fluid_.density_rate[i], z_rate, dm);
-  }
-}
-
-template <CellPolicies Policies>
-TimeStepLimits BasicCell<Policies>::time_step_limits() const {
-  TimeStepLimits t;
-  double rho_max = 0.0, v2_max = 0.0, m_f_min = INFINITY, a2_max = 0.0;
-  for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    rho_max = std::max(rho_max, fluid_.density[i]);
-    v2_max = std::max(v2_max, fluid_.velocity[i].squaredNorm());
-    m_f_min = std::min(m_f_min, fluid_.mass[i]);
-    a2_max = std::max(a2_max, fluid_.acceleration[i].squaredNorm());
-  }
-  if (a2_max > 0.0) t.force = TimeStepLimits::force_factor * std::sqrt(h_ / std::sqrt(a2_max));
-  const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
-  t.acoustic = TimeStepLimits::cfl * h_ / (c + std::sqrt(v2_max));
-  if (params_.viscosity > 0.0)
-    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() / params_.viscosity;
-  double k_max = 0.0, len_min = INFINITY;
-  const std::size_t nw = wall_.size();
-  for (std::size_t k = 0; k < nw; ++k) {
-    const double len = (wall_.position[(k + 1) % nw] - wall_.position[k]).norm();
-    len_min = std::min(len_min, len);
-    k_max = std::max(k_max, wall_law_.stiffness(len / numerics_.segment_length, numerics_.segment_length));
-  }
-  if constexpr (has_term<typename Policies::bond_terms, WallContraction>) {
-    if (has_fresh_reference()) k_max += numerics_.contraction_stiffness;
-  }
-  if constexpr (has_term<typename Policies::vertex_terms, WallBending>)
-    k_max += 8.0 * numerics_.bending_stiffness / (len_min * len_min);
-  t.wall_spring = TimeStepLimits::spring_factor * std::sqrt(wall_.mass / k_max);
-  if (damping_ > 0.0) t.dashpot = wall_.mass / (4.0 * damping_);
-  const LennardJonesRepulsion contact(numerics_.contact_strength,
-                                      length_scale_ * numerics_.fluid_wall_length);
-  double k_contact = contact.stiffness(0.9);
-  k_contact *= std::max(1.0, state_.attraction_strength_ratio);
-  t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min, wall_.mass) / k_contact);
-  if constexpr (has_term<typename Policies::particle_terms, Osmosis>) {
-    if (state_.permeability > 0.0 && !fluid_.position.empty()) {
-      const double area = std::abs(polygon_area());
-      const double surface = cylinder_surface_area(wall_perimeter(), height_, area);
-      const double rho = std::max(rho_max, eos_.reference_density());
-      const double lambda = surface * state_.permeability * rho * rho * c * c /
-                            (static_cast<double>(fluid_.size()) * m_f_min);
-      if (lambda > 0.0) t.osmosis = 1.0 / lambda;
-    }
-  }
-  return t;
-}
-
-/// The paper's cell.
-using Cell = BasicCell<DefaultCellPolicies>;
 
 }  // namespace turgor
+
+#include "turgor/cell/cell_checkpoint.hpp"  // IWYU pragma: export
+#include "turgor/cell/cell_rates.hpp"       // IWYU pragma: export
