@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the apple calibration: runs single_cell for a list of contraction ratios a/b and
 # compares the driest state (X/X0 = 0.3) with the measured Gala cells (A/A0 0.4, D/D0 0.6-0.65,
-# P/P0 0.7, each +-0.1; shared/notes/validation.md §1.1).
+# P/P0 0.7, each +-0.1; docs/validation.md §1).
 #   scripts/calibrate_apple.sh [BUILD_DIR] [METHOD] [a/b ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."

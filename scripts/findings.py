@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Check the paper's findings T13-T17 (shared/notes/validation.md) against study outputs.
+"""Check the paper's findings T13-T17 (docs/validation.md §6) against study outputs.
 
 Usage: /usr/bin/python3 scripts/findings.py DIR [DIR ...]
 Each DIR is a case_hardening_study output folder (summary.csv, study.csv); several folders are

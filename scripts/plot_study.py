@@ -24,7 +24,7 @@ try:
 except ImportError:
     sys.exit("plot_study: matplotlib is missing (apt-get install python3-matplotlib)")
 
-# Measured Gala apple end of drying (Drying Technology 32(4), 2014; notes/validation.md §1.1):
+# Measured Gala apple end of drying (Drying Technology 32(4), 2014; docs/validation.md §1):
 # area -60 %, Feret diameter -40 %, perimeter -30 %, roundness and elongation +5 %, compactness
 # unchanged. The end moisture content is not stated.
 APPLE_END = {"A_A0": 0.40, "D_D0": 0.60, "P_P0": 0.70, "R_R0": 1.05, "EL_EL0": 1.05, "C_C0": 1.00}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Finding T18 of ../shared/notes/validation.md on single apple cells: resistance to shrinkage
+# Finding T18 of docs/validation.md §6 on single apple cells: resistance to shrinkage
 # rises with cell size, wall stiffness (E x T0) and turgor, and falls with wall contraction.
 # Runs single_cell once per variant (one parameter changed from the apple preset) for both
 # drying methods and prints A/A0 at X/X0 = 0.3 beside the baseline.

@@ -218,7 +218,7 @@ std::function<turgor::CellParameters(const Resolution&)> base_with(F change) {
 /// A cell of fresh diameter d0 [m] by apple's own derivation (materials/apple.hpp): hexagon
 /// perimeter pi d0 / lambda0, height 2 d0 / 3, T0 = 2 um and G from the Laplace relation so
 /// the relaxed cell has diameter d0; every derived number (dx, masses, f0, gamma, k_b, dt)
-/// then follows from these (DESIGN.md §3).
+/// then follows from these (docs/model.md §7).
 inline turgor::CellParameters sized_apple(int n, double d0) {
   const double turgor0 = 200.0e3, t0 = 2.0e-6;
   return turgor::materials::detail::sized_cell(

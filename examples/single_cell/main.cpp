@@ -1,6 +1,6 @@
 // single_cell: one apple cell, relaxed fresh, then dried to X/X0 = 0.8, 0.6, 0.4, 0.3.
 //
-// Each dried state starts from the previous equilibrium (DESIGN.md "Drying"): the fluid and
+// Each dried state starts from the previous equilibrium (docs/model.md §6): the fluid and
 // wall masses are set for the state, the drying method imposes turgor, osmotic potential and
 // permeability, and the cell relaxes again. The table on stdout and DIR/single_cell.csv have
 // one row per state, fresh first; DIR/single_cell_<x>.vtp are ParaView snapshots.

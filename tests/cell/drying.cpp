@@ -19,7 +19,7 @@ TEST_CASE("fluid mass rules: plain X/X0 and solute-aware (X/X0 X0 + 1)/(X0 + 1)"
   CHECK(plain.ratio(0.3) == turgor::test::approx(0.3));
   const turgor::FluidMassRule solute{turgor::FluidMassRule::Kind::solute_aware, 5.7};
   CHECK(solute.ratio(0.3) == turgor::test::approx((0.3 * 5.7 + 1.0) / 6.7));
-  CHECK(solute.ratio(0.3) == turgor::test::approx(0.40).epsilon(0.02));  // DESIGN.md §5.1
+  CHECK(solute.ratio(0.3) == turgor::test::approx(0.40).epsilon(0.02));  // docs/model.md §5.1
   CHECK(solute.ratio(1.0) == turgor::test::approx(1.0));
   CHECK_THROWS_AS((void)plain.ratio(0.0), turgor::ParameterError);
   CHECK_THROWS_AS((void)plain.ratio(1.2), turgor::ParameterError);
@@ -62,7 +62,7 @@ TEST_CASE("prepare_dried_state sets fluid and wall mass, keeps density, needs th
   CHECK_THROWS_AS(turgor::prepare_dried_state(cell, 1.5, turgor::OsmoticDrying{}), turgor::ParameterError);
 }
 
-TEST_CASE("A.12 and DESIGN §5.6/5.8: h and the LJ lengths follow the cell's own D over the hexagon's D0") {
+TEST_CASE("A.12 and docs/model.md §5.6/5.8: h and the LJ lengths follow the cell's own D over the hexagon's D0") {
   turgor::Cell cell(turgor::materials::apple(48));
   CHECK(cell.length_scale() == turgor::test::approx(1.0));
   CHECK(cell.smoothing_length() == turgor::test::approx(cell.numerics().smoothing_length));

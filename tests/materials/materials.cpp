@@ -18,7 +18,7 @@ TEST_CASE("every material obeys the shared rules its provenance states") {
     // Z0 = 4R/3 (paper §2.6) and |Pi| = P_T0
     CHECK(p.height == turgor::test::approx(2.0 * d0 / 3.0));
     CHECK(p.osmotic_potential == -p.turgor);
-    // Laplace relation G T0 f(1.10) = P_T0 R (parameters.md §3.4)
+    // Laplace relation G T0 f(1.10) = P_T0 R (§2 of docs/parameters.md)
     const turgor::NeoHookeanWall w(p.shear_modulus, p.height, p.wall_thickness, p.beta);
     CHECK(p.shear_modulus * p.wall_thickness * w.strain_function(1.10) == turgor::test::approx(p.turgor * d0 / 2.0));
     // one k_wc for all materials (paper §8.1), at the paper's resolution

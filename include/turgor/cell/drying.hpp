@@ -1,31 +1,31 @@
 #pragma once
 /// \file
-/// The moisture-content drying method (paper §2.3, DESIGN.md "Drying") as policies.
+/// The moisture-content drying method (paper §2.3, docs/model.md §6) as policies.
 ///
 /// A dried state X/X0 is its own relaxation from the previous equilibrium, not a drying
 /// history. `prepare_dried_state(cell, x, method)`:
 ///  1. scales the fluid mass to `method.fluid_mass_ratio(x)` of the fresh fluid mass and moves
-///     every particle affinely about the centroid so the fluid keeps rho0 (trial-cell §4.4);
+///     every particle affinely about the centroid so the fluid keeps rho0 (docs/model.md §6);
 ///  2. sets the wall particle mass to x times its fresh value (wall drying, §8.1) and gamma
 ///     with it;
 ///  3. imposes the method's turgor P_T, osmotic potential Pi, permeability and fluid-wall
 ///     attraction, and X/X0 for the contraction of A.8 (L0' = fresh segment lengths).
 ///
-/// Two readings of the method (trial-cell.md §2):
+/// Two readings of the method (docs/drying_methods.md):
 ///  - `OsmoticDrying`: L_p > 0 and Pi = -P_T(x): the fluid refills until P = P_T, so the mass
 ///    set in step 1 is forgotten and the wall law and P_T(x) alone set a round, taut cell.
 ///  - `FixedMassDrying`: L_p = 0 and P_T = 0: the fluid mass stays at its X/X0 value, as it
 ///    does on the mechanical time scale with a physical L_p; a stronger, longer-range
 ///    fluid-wall attraction keeps the fluid on the slack wall, which wrinkles.
 ///
-/// Decisions (DESIGN.md §5.1-5.3):
+/// Decisions (docs/model.md §5.1-5.3):
 ///  - fluid mass at X/X0 (5.1): `FluidMassRule::plain` scales it by X/X0 (the paper's
 ///    "moisture content-based" reduction of fluid mass); `solute_aware` keeps the dry solids
 ///    in the sap: (X/X0 X0 + 1)/(X0 + 1), offered for comparison;
 ///  - osmotic potential (5.2): Pi = -P_T(x), the paper's fresh rule |Pi| = P_T applied to
 ///    every state;
 ///  - turgor law (5.3): P_T(x) = P_T0 x^n with n = 1 by default (the simplest law that falls
-///    to zero with the moisture, notes/parameters.md §2.1); in the fixed-mass reading P_T = 0,
+///    to zero with the moisture, §5 of docs/parameters.md); in the fixed-mass reading P_T = 0,
 ///    because a fluid at rho0 has pressure P_T and could not fill a slack wall otherwise.
 #include <cmath>
 #include <concepts>
@@ -37,7 +37,7 @@
 
 namespace turgor {
 
-/// How the fluid mass follows X/X0 (DESIGN.md §5.1).
+/// How the fluid mass follows X/X0 (docs/model.md §5.1).
 struct FluidMassRule {
   enum class Kind { plain, solute_aware };
   Kind kind = Kind::plain;
@@ -92,7 +92,7 @@ struct OsmoticDrying {
 struct FixedMassDrying {
   static constexpr std::string_view name = "fixed_mass";
   FluidMassRule mass_rule{};
-  /// Fluid-wall attraction of the slack wall (trial-cell.md §2: 10 f0 up to 3 r0).
+  /// Fluid-wall attraction of the slack wall (trial cell, docs/parameters.md: 10 f0 to 3 r0).
   double attraction_strength_ratio = 10.0;
   double attraction_cutoff_ratio = 3.0;
 

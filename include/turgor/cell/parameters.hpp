@@ -31,7 +31,7 @@ struct CellParameters {
   double damping_ratio = 0.5;       ///< gamma as a fraction of the critical damping 2 sqrt(k m)
   /// Relaxation lever: multiplies the wall particle mass (and gamma with it, as sqrt). The wall
   /// sets dt (trial-cell.md §3) and inertia does not move an equilibrium, so a scale s > 1
-  /// raises the wall's stable step by sqrt(s) for the same end state (tests/cell/levers.cpp).
+  /// raises the wall's stable step by sqrt(s), same end state (tests/cell/levers_physics.cpp).
   double wall_inertia_scale = 1.0;
   double bending_scale = 1.0;       ///< k_b as a multiple of the beam value E Z0 T0^3/(6 L0), E = 3G
   double contraction_rigidity = 0.152;  ///< k_wc L0 [N]; A.8's k_wc = this / L0 (resolution-free)

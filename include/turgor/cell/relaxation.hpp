@@ -9,8 +9,8 @@
 ///    E_ref = |P_T0| A_hex Z0 (the fresh turgor times the initial cell volume), which stays
 ///    positive when a dried state's turgor is zero.
 /// Pressure alone is not a criterion: a stiff fluid keeps P close to P_T while mass is still
-/// flowing (trial-cell.md §4.3). Reaching `max_steps` first throws ConvergenceError with both
-/// residuals (DESIGN.md §5.9); a stop request (std::stop_token) is honoured between steps and
+/// flowing (docs/model.md §6). Reaching `max_steps` first throws ConvergenceError with both
+/// residuals (docs/model.md §5.9); a stop request (std::stop_token) is honoured between steps and
 /// returns with `stopped` set. A non-finite kinetic energy throws InstabilityError naming the
 /// step. Progress goes to an optional observer; the library never prints.
 ///

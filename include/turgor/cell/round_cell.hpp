@@ -9,7 +9,7 @@
 ///   G Z0 T0 f(lambda) + k_wc (L - L0' (1 - (a/b)(1 - X/X0))) = P_T R Z(lambda),
 ///   L = 2 R sin(pi/n),  lambda = L / L0,
 ///
-/// with Z(lambda) the height law the cell uses (DESIGN.md §4). solve_round_cell returns R.
+/// with Z(lambda) the height law the cell uses (docs/model.md §6). solve_round_cell returns R.
 #include <cmath>
 #include <functional>
 

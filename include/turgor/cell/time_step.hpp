@@ -7,7 +7,7 @@
 ///   wall spring  0.3 sqrt(m_w / (k_axial + k_wc + 8 k_b / L^2))   stiffest segment
 ///   dashpot      m_w / (4 gamma)    (the explicit limit of a chain with dashpots on both
 ///                                    sides of a particle is m_w/(2 gamma); the trial cell
-///                                    needed the extra factor 1/2: trial-cell.md §4.2)
+///                                    needed the extra factor 1/2: docs/model.md §7)
 ///   contact      0.3 sqrt(m / k_LJ)  k_LJ the LJ stiffness at 0.9 r0, m the lighter particle
 ///   force        0.25 sqrt(h / |a|_max) over the fluid particles (Monaghan's force condition):
 ///                from rest a particle moves at most h/32 in one step. It matters where a

@@ -10,7 +10,7 @@
 /// and A.17 the cell height Z = alpha * lambda * Z0 [m]. Note alpha*lambda >= 1 with its
 /// minimum 1 at lambda = 1: A.17 makes both a stretched and a compressed wall taller.
 ///
-/// Decision (DESIGN.md §5.5): A.17 is applied as written for lambda >= 1, where it was derived
+/// Decision (docs/model.md §5.5): A.17 is applied as written for lambda >= 1, where it was derived
 /// (a pressurised cylinder); for lambda < 1 the height is held at Z0, because A.17 would make a
 /// drying, compressed cell taller, the opposite of the shrinkage being modelled.
 #include <cmath>
@@ -26,7 +26,7 @@ namespace turgor {
   return std::sqrt(0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / l6)));
 }
 
-/// Z = Z0 always (the height the round-cell balance of DESIGN.md §4 assumes).
+/// Z = Z0 always (the height the round-cell balance of docs/model.md §6 assumes).
 struct FixedHeight {
   static constexpr const char* name = "fixed";
   [[nodiscard]] double height(double /*lambda*/, double z0) const noexcept { return z0; }

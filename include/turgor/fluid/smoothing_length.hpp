@@ -2,12 +2,12 @@
 /// \file
 /// Smoothing-length update (paper Eq. A.12): h = (D / D0) h0.
 ///
-/// Decision (DESIGN.md §5.8): D is the cell's own current equivalent diameter sqrt(4A/pi) and
+/// Decision (docs/model.md §5.8): D is the cell's own current equivalent diameter sqrt(4A/pi) and
 /// D0 the equivalent diameter of the initial hexagon, the configuration in which h0 was set
 /// relative to the lattice spacing. With a fixed number of fluid particles the mean particle
 /// spacing scales with D, so h stays the same multiple of it (about 20 neighbours) in the
 /// inflated fresh cell and in every dried cell. The Lennard-Jones lengths scale by the same
-/// factor (DESIGN.md §5.6).
+/// factor (docs/model.md §5.6).
 #include "turgor/core/error.hpp"
 
 namespace turgor {

@@ -2,11 +2,11 @@
 /// \file
 /// Fresh apple (Gala parenchyma) cell parameters, each with its provenance.
 ///
-/// The paper's Table 1 is missing (shared/notes/parameters.md §0), so every value below is a
-/// cited value, a derivation, or the trial-cell set (shared/notes/trial-cell.md §1) that was
+/// The paper's Table 1 is missing (§1 of docs/parameters.md), so every value below is a
+/// cited value, a derivation, or the trial cell's set (§3 of docs/parameters.md) that was
 /// run and checked; docs/parameters.md has the same table. Labels follow parameters.md:
 /// FOUND (cited), PAPER (the paper's text), INFERRED (derived), PRIOR (common value, source
-/// unchecked), TRIAL (trial-cell.md, chosen and verified by a run).
+/// unchecked), TRIAL (the trial cell, chosen and verified by a run).
 #include "turgor/cell/parameters.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/wall/neo_hookean.hpp"
@@ -27,16 +27,16 @@ inline constexpr double apple_fresh_stretch = 1.10;
   p.wall_particles = wall_particles;
   // TRIAL: h0 = 1.3 dx gives about 20 neighbours with the quartic kernel (paper, A.12 text).
   p.smoothing_ratio = 1.3;
-  // INFERRED (DESIGN.md §2): a measured perimeter belongs to irregular real cells (roundness
+  // INFERRED (docs/model.md §1): a measured perimeter belongs to irregular real cells (roundness
   // 0.76), so the hexagon is sized for the relaxed cell instead: perimeter 2 pi R / lambda0,
   // R = 80 um, lambda0 = 1.10, so the wall stretched to lambda0 encloses D = 160 um.
   p.hexagon_perimeter = 2.0 * pi * radius / apple_fresh_stretch;  // 457.0 um
   // PAPER §2.6: cylinder volume = volume of the spherical real cell: Z0 = 4R/3.
   p.height = 4.0 * radius / 3.0;  // 106.7 um
-  // UNKNOWN in the literature for apple; real primary walls are 1-2 um (parameters.md §2.1,
+  // UNKNOWN in the literature for apple; real primary walls are 1-2 um (§5 of docs/parameters.md,
   // potato 0.8-1.36 um FOUND). 2 um chosen (TRIAL).
   p.wall_thickness = 2.0e-6;
-  // INFERRED from the Laplace relation (parameters.md §3.4): G T0 = P_T0 R / f(lambda0) with
+  // INFERRED from the Laplace relation (§2 of docs/parameters.md): G T0 = P_T0 R / f(lambda0) with
   // f(1.10) = 0.358 (alpha from A.3): G = 2e5 * 80e-6 / 0.358 / 2e-6 = 22.3 MPa.
   p.beta = 0.5;  // PAPER (A.3, cylindrical cells)
   p.turgor = 200.0e3;  // PRIOR: commonly quoted fresh-apple turgor, range 100-300 kPa
@@ -50,12 +50,12 @@ inline constexpr double apple_fresh_stretch = 1.10;
   // only sets wall inertia, which does not change an equilibrium.
   p.fluid_density = 1000.0;
   p.wall_density = 1000.0;
-  // INFERRED (parameters.md §3.2): K = 3 MPa keeps the density change for 0.2 MPa below 1 %
+  // INFERRED (§6 of docs/parameters.md): K = 3 MPa keeps the density change for 0.2 MPa below 1 %
   // (0.9 %); TRIAL: up to 10 MPa moved the fresh area by < 0.8 %.
   p.compression_modulus = 3.0e6;
   // FOUND (qualitative): "higher viscosity compared to water"; 0.05 Pa s chosen (TRIAL).
   p.viscosity = 0.05;
-  // INFERRED: physical L_p is 2e-14..4e-13 m/(Pa s) (parameters.md §3.2, FOUND range); the
+  // INFERRED: physical L_p is 2e-14..4e-13 m/(Pa s) (§6 of docs/parameters.md, FOUND range); the
   // model uses 4e-6 (TRIAL), about 1e7 times more, because L_p sets only how fast osmosis
   // equilibrates, never the equilibrium.
   p.permeability = 4.0e-6;

@@ -4,16 +4,16 @@
 ///
 /// Every value carries a label (docs/parameters.md has the same table): FOUND (cited), PAPER
 /// (the paper's text), INFERRED (derived by the stated formula), PRIOR (common value, source
-/// unchecked), TRIAL (shared/notes/trial-cell.md, verified by a run), CHOSEN (no source: a
+/// unchecked), TRIAL (trial cell, docs/parameters.md; verified by a run), CHOSEN (no source: a
 /// value inside the stated range, with the reason). The paper's Tables 1-3 are missing, so no
 /// value here is "the paper's number" unless it says PAPER.
 ///
 /// Rules shared by all four (paper §2.2, §2.6, §8.1):
 ///  - hexagon sized so the relaxed wall, stretched to lambda0 = 1.10, encloses the fresh
-///    diameter D0: perimeter = pi D0 / 1.10 (DESIGN.md §2; the apple trial reached 1.099);
+///    diameter D0: perimeter = pi D0 / 1.10 (docs/model.md §1; the apple trial reached 1.099);
 ///  - Z0 = 4R/3 (cylinder volume = sphere volume), R = D0/2;
 ///  - |Pi| = P_T0;
-///  - G T0 from the Laplace relation G T0 f(lambda0) = P_T0 R (parameters.md §3.4), f(1.10) =
+///  - G T0 from the Laplace relation G T0 f(lambda0) = P_T0 R (§2 of docs/parameters.md), f(1.10) =
 ///    0.358: for grape and carrot G = E/3 with E = 100 MPa (PAPER) and T0 follows; for apple
 ///    and potato T0 is chosen and G follows;
 ///  - one k_wc for all materials (PAPER §8.1): the apple value 3.2e4 N/m at 96 particles;
@@ -91,17 +91,17 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
 /// Apple (Gala): see materials/apple.hpp for every cell value.
 [[nodiscard]] inline Material apple_material(int wall_particles = 96) {
   Material m{"apple", apple(wall_particles), detail::proportional_pectin(apple_fresh_diameter), 5.25};
-  // X0 = 5.25 kg/kg (84 % w.b., extension-sheet value, parameters.md §7: RANGE/INFERRED).
-  // Pectin: g = 2 um CHOSEN (real middle lamella 0.1-1 um, parameters.md §2.1; thicker so the
+  // X0 = 5.25 kg/kg (84 % w.b., extension-sheet value, §5 of docs/parameters.md: RANGE/INFERRED).
+  // Pectin: g = 2 um CHOSEN (real middle lamella 0.1-1 um, §5 of docs/parameters.md; thicker so the
   // contact closes the gaps of a 96-particle wall), "proportional to the cell size" (PAPER
   // §2.6) for the other materials; k_pectin = 0.1 k_w CHOSEN inside the 0.01-1 k_w range
-  // (parameters.md §3.3): soft next to the wall, stiff enough to keep the cells in contact.
+  // (§6 of docs/parameters.md): soft next to the wall, stiff enough to keep the cells in contact.
   return m;
 }
 
 /// Potato (tuber parenchyma).
 [[nodiscard]] inline Material potato_material(int wall_particles = 96) {
-  // D0 = 200 um CHOSEN in the typical 150-250 um (parameters.md §2.2, UNKNOWN); larger than
+  // D0 = 200 um CHOSEN in the typical 150-250 um (§5 of docs/parameters.md, UNKNOWN); larger than
   //   apple, as the paper's potato tissue is "considerably bigger due to the larger cell size".
   // P_T0 = 200 kPa PAPER: "turgor pressure of grape and potato cells were set equal to apple".
   // T0 = 1.0 um FOUND range 0.8-1.36 um (Am. Potato J., cultivars); G from Laplace (INFERRED).
@@ -110,31 +110,31 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 200e-6, pt = 200e3, t0 = 1.0e-6;
   Material m{"potato",
              detail::sized_cell(wall_particles, d0, pt, detail::laplace_modulus(pt, d0, t0), t0, 0.25),
-             detail::proportional_pectin(d0), 3.76};  // X0 = 3.76 (79 % w.b., parameters.md §7)
+             detail::proportional_pectin(d0), 3.76};  // X0 = 3.76 (79 % w.b., docs/parameters.md)
   return m;
 }
 
 /// Carrot (root parenchyma).
 [[nodiscard]] inline Material carrot_material(int wall_particles = 96) {
-  // D0 = 80 um CHOSEN in the typical 50-120 um (parameters.md §2.3, UNKNOWN); the smallest
+  // D0 = 80 um CHOSEN in the typical 50-120 um (§5 of docs/parameters.md, UNKNOWN); the smallest
   //   cells, as the paper's carrot tissue is the smallest.
   // P_T0 = 500 kPa FOUND: ~0.5 MPa after the first weeks of cold storage, > 0.9 MPa fresh
-  //   (Herppich et al. 2001, parameters.md §7); the paper's carrot has the highest turgor.
+  //   (Herppich et al. 2001, §5 of docs/parameters.md); the paper's carrot has the highest turgor.
   // G = E/3, E = 100 MPa PAPER (§2.6, grape and carrot); T0 from Laplace (INFERRED): 1.7 um.
   // a/b = 0.7 CHOSEN: the paper's "intense cell wall contraction forces" for carrot.
   const double d0 = 80e-6, pt = 500e3, g = 100e6 / 3.0;
   Material m{"carrot",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.7),
-             detail::proportional_pectin(d0), 6.69};  // X0 = 6.69 (87 % w.b., parameters.md §7; slices 8.52 FOUND)
+             detail::proportional_pectin(d0), 6.69};  // X0 = 6.69 (87 % w.b., docs/parameters.md; slices 8.52 FOUND)
   return m;
 }
 
 /// Grape (berry mesocarp).
 [[nodiscard]] inline Material grape_material(int wall_particles = 96) {
   // D0 = 160 um CHOSEN: the paper says apple and grape "have quite similar fresh cell sizes"
-  //   (typical ripe mesocarp 150-400 um, parameters.md §2.4, UNKNOWN).
+  //   (typical ripe mesocarp 150-400 um, §5 of docs/parameters.md, UNKNOWN).
   // P_T0 = 80 kPa FOUND (not the paper's rule): ripe mesocarp turgor falls below 0.1 MPa
-  //   (Thomas et al., Planta 2008; parameters.md §2.4); the paper set grape equal to apple
+  //   (Thomas et al., Planta 2008; §5 of docs/parameters.md); the paper set grape equal to apple
   //   "in the absence of corresponding literature data", which now exists, so the data win.
   // G = E/3, E = 100 MPa PAPER; T0 from Laplace (INFERRED): 0.54 um, a thin wall, as grape's.
   // a/b = 0.6 CHOSEN: the paper attributes grape's larger shrinkage than apple to "the
@@ -142,7 +142,7 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 160e-6, pt = 80e3, g = 100e6 / 3.0;
   Material m{"grape",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.6),
-             detail::proportional_pectin(d0), 4.26};  // X0 = 4.26 (81 % w.b., parameters.md §7)
+             detail::proportional_pectin(d0), 4.26};  // X0 = 4.26 (81 % w.b., docs/parameters.md)
   return m;
 }
 

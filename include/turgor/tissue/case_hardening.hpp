@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Case hardening as a per-layer moisture rule (paper §2.4, DESIGN.md "The 23-cell tissue and
-/// case hardening").
+/// Case hardening as a per-layer moisture rule (paper §2.4, docs/model.md §4: the 23-cell
+/// tissue and case hardening).
 ///
 /// A dried tissue state is named by the normalised moisture content x = X/X0 of its boundary
 /// cells (layer 0, see tissue/layout.hpp). A cell in layer L dries the fraction

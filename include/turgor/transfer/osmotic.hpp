@@ -8,7 +8,7 @@
 /// particle density [kg m^-3], n_f the number of fluid particles, P_i the particle pressure
 /// [Pa], Pi the (negative) osmotic potential [Pa]. Flow stops when P_i = -Pi.
 ///
-/// Decision (DESIGN.md §5.7): A_c is the total surface of the cylindrical cell, P Z + 2A,
+/// Decision (docs/model.md §5.7): A_c is the total surface of the cylindrical cell, P Z + 2A,
 /// the paper's words ("total surface area of the cylindrical cell"). It only sets the rate of
 /// osmosis, never an equilibrium.
 #include "turgor/core/error.hpp"

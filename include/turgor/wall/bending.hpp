@@ -10,7 +10,7 @@
 /// exerts no net torque (theta is rotation invariant); each outer particle receives exactly the
 /// A.7 magnitude k_b tan(dtheta/2) / L, perpendicular to its segment.
 ///
-/// Decision (DESIGN.md §5.4): theta_ref = 2 pi / n_w, the turning angle of the circle the
+/// Decision (docs/model.md §5.4): theta_ref = 2 pi / n_w, the turning angle of the circle the
 /// turgid cell tends to, not the hexagon's (0 at edge vertices, pi/3 at corners, which would
 /// keep six corners). A regular n_w-gon carries no bending force.
 /// |dtheta/2| is clamped at 1.5 rad so a wall folded back on itself gets a large but finite

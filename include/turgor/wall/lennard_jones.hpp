@@ -6,7 +6,7 @@
 ///   f = f0 [ (r0/r)^8 - (r0/r)^4 ] / r^2,   F_i = f x_ij   (x_ij = x_i - x_j)
 /// and 0 beyond. f0 the contact strength [N m], r0 the contact length [m]. f >= 0.
 ///
-/// Attraction (DESIGN.md §5.6, decided here): the same 8-4 law continued beyond its zero and
+/// Attraction (docs/model.md §5.6, decided here): the same 8-4 law continued beyond its zero and
 /// tapered to zero at the cutoff,
 ///   f = f0a [ (ra/r)^8 - (ra/r)^4 ] / r^2 * (1 - u^2)^2,   u = (r - ra)/(rc - ra),
 /// for ra < r < rc and 0 otherwise. It is negative (pulling i toward j) and zero at ra, so with
