@@ -29,7 +29,7 @@ turgor_add_example(case_hardening_study)
 # The extreme cases of docs/extremes.md at full resolution (tests/cell/extremes_physics.cpp runs
 # them coarse).
 turgor_add_example(extremes)
-# What each numerical setting costs and buys (README "Speed and accuracy").
+# What each numerical setting costs and buys (docs/speed_accuracy.md).
 turgor_add_example(speed_accuracy)
 
 # Scene files through the program: --print-scene round trip, option overrides, refused files.

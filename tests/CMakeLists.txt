@@ -40,8 +40,8 @@ endforeach()
 
 add_subdirectory(package)
 
-# Every public header compiles on its own (STYLE.md habit 9): one generated translation unit
-# per header, built as part of the test tree.
+# Every public header compiles on its own (one component per header, each usable alone): one
+# generated translation unit per header, built as part of the test tree.
 file(GLOB_RECURSE TURGOR_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/turgor/*.hpp)
 if(NOT TARGET turgor::scene)
   list(FILTER TURGOR_PUBLIC_HEADERS EXCLUDE REGEX "/turgor/scene/")  # the optional component
@@ -85,3 +85,26 @@ elseif(TURGOR_BUILD_FUZZERS)
   message(FATAL_ERROR "TURGOR_BUILD_FUZZERS needs toml++ (libtomlplusplus-dev)")
 endif()
 turgor_set_warnings(turgor_header_check)
+
+# The library example of README.md is compiled and run as a test, so the README and the code
+# cannot drift apart: the ```cpp block between the markers below is written to the build tree
+# at configure time (and again whenever README.md changes).
+set(readme ${PROJECT_SOURCE_DIR}/README.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${readme})
+file(READ ${readme} readme_text)
+string(FIND "${readme_text}" "<!-- readme-example begin -->" readme_begin)
+string(FIND "${readme_text}" "<!-- readme-example end -->" readme_end)
+if(readme_begin EQUAL -1 OR readme_end LESS readme_begin)
+  message(FATAL_ERROR "README.md: no code between <!-- readme-example begin --> and <!-- readme-example end -->")
+endif()
+math(EXPR readme_length "${readme_end} - ${readme_begin}")
+string(SUBSTRING "${readme_text}" ${readme_begin} ${readme_length} readme_example)
+string(REGEX REPLACE "^[^\n]*\n```cpp\n" "" readme_example "${readme_example}")
+string(REGEX REPLACE "```[ \n]*$" "" readme_example "${readme_example}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp CONTENT "${readme_example}" @ONLY)
+add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(readme_example PRIVATE turgor::turgor)
+turgor_set_warnings(readme_example)
+add_test(NAME readme_example COMMAND readme_example)
+set_tests_properties(readme_example PROPERTIES LABELS "fast"
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
