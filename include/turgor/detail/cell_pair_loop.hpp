@@ -48,6 +48,11 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
   const double support = Kernel::support_radius * smoothing_length;
   const double support2 = support * support;
   const KernelGradientFactor<Kernel> grad_factor(smoothing_length);
+  // Local copies: the pair loop then reads the terms' constants from registers, not through
+  // references that the stores to acc and drho might alias.
+  const FluidPairTerms fp = fluid_pair;
+  const FluidWallTerms fw = fluid_wall;
+  const WallPairTerms wp = wall_pair;
   Vec2* const acc = out.acceleration;
   double* const drho = out.density_rate;
   std::vector<Vec2>& fx = out.wall_force;
@@ -62,14 +67,14 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
       const SphPair pair{ui, uj, f_w, f_w * x_ij, velocity[ui] - velocity[uj]};
       const double m_i = mass[ui], m_j = mass[uj];
       if constexpr (has_momentum) {
-        const Vec2 s = sum_terms<IsMomentumPairTerm>(fluid_pair, Vec2(Vec2::Zero()),
-                                                     [&](const auto& t) { return t.acceleration(pair); });
+        const Vec2 s = sum_terms<IsMomentumPairTerm>(fp, Vec2(Vec2::Zero()),
+                                                     [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.acceleration(pair); });
         acc[ui] += m_j * s;
         acc[uj] -= m_i * s;
       }
       if constexpr (has_continuity) {
-        const double c = sum_terms<IsContinuityPairTerm>(fluid_pair, 0.0,
-                                                         [&](const auto& t) { return t.density_rate(pair); });
+        const double c = sum_terms<IsContinuityPairTerm>(fp, 0.0,
+                                                         [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.density_rate(pair); });
         drho[ui] += m_j * c;
         drho[uj] += m_i * c;
       }
@@ -77,7 +82,7 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
     }
     if (i < n_fluid) {
       if constexpr (has_fluid_wall) {
-        const double f = sum_terms<AnyTerm>(fluid_wall, 0.0, [&](const auto& t) { return t.factor(r2); });
+        const double f = sum_terms<AnyTerm>(fw, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.factor(r2); });
         if (f == 0.0) return;
         const Vec2 force = f * x_ij;  // on fluid i
         const auto ui = static_cast<std::size_t>(i);
@@ -97,7 +102,7 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
       const int a = i - n_fluid, b = j - n_fluid;
       const int gap = b - a;                      // b > a
       if (gap <= 1 || gap >= n_wall - 1) return;  // bonded neighbours (including the closing bond)
-      const double f = sum_terms<AnyTerm>(wall_pair, 0.0, [&](const auto& t) { return t.factor(r2); });
+      const double f = sum_terms<AnyTerm>(wp, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.factor(r2); });
       if (f == 0.0) return;
       fx[static_cast<std::size_t>(a)] += f * x_ij;
       fx[static_cast<std::size_t>(b)] -= f * x_ij;
@@ -109,7 +114,7 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
 template <class Tuple>
 [[nodiscard]] double largest_range(const Tuple& terms) {
   double r = 0.0;
-  for_each_term(terms, [&](const auto& t) { r = std::max(r, t.range()); });
+  for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE { r = std::max(r, t.range()); });
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <span>
 
+#include "turgor/config.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/kernels/concepts.hpp"
 #include "turgor/neighbors/verlet_list.hpp"
@@ -49,15 +50,15 @@ void gather_pair_pass(const GatherVerletList& list, std::span<const Vec2> points
       const double f_w = grad_factor(std::sqrt(r2));  // (1/r) dW/dr
       const SphPair pair{i, j, f_w, f_w * x_ij, velocity[i] - velocity[j]};
       sum_pair += sum_terms<IsMomentumPairTerm>(fluid_pair, Vec2(Vec2::Zero()),
-                                                [&](const auto& t) { return t.acceleration(pair); });
-      sum_vg += sum_terms<IsContinuityPairTerm>(fluid_pair, 0.0, [&](const auto& t) { return t.density_rate(pair); });
+                                                [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.acceleration(pair); });
+      sum_vg += sum_terms<IsContinuityPairTerm>(fluid_pair, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.density_rate(pair); });
     }
     Vec2 a = mass * sum_pair;
     const double d = mass * sum_vg;
     for (; k < row.size(); ++k) {
       const Vec2 x_ij = x_i - x[static_cast<std::size_t>(row[k])];
       const double r2 = x_ij.squaredNorm();
-      const double f = sum_terms<AnyTerm>(fluid_wall, 0.0, [&](const auto& t) { return t.factor(r2); });
+      const double f = sum_terms<AnyTerm>(fluid_wall, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.factor(r2); });
       if (f != 0.0) a += (f * inv_m) * x_ij;
     }
     finish(i, a, d);

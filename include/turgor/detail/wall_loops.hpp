@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "turgor/config.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/terms/term_list.hpp"
 
@@ -28,11 +29,11 @@ template <class BondTerms>
                                      const Vec2& v) {
   Vec2 f = Vec2::Zero();
   if constexpr (any_term<IsAxialBondTerm, BondTerms>) {
-    const double tension = sum_terms<IsAxialBondTerm>(terms, 0.0, [&](const auto& t) { return t.tension(len, k); });
+    const double tension = sum_terms<IsAxialBondTerm>(terms, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.tension(len, k); });
     f = (tension / len) * d;
   }
   if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
-    for_each_term(terms, [&](const auto& t) {
+    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
       if constexpr (VelocityBondTerm<std::remove_cvref_t<decltype(t)>>) f += t.force(v, k);
     });
   }
@@ -61,7 +62,7 @@ template <class VertexTerms>
 void wall_vertex_pass(std::span<const Vec2> x, const VertexTerms& terms, std::vector<Vec2>& force) {
   if constexpr (std::tuple_size_v<VertexTerms> > 0) {
     const std::size_t n = x.size();
-    for_each_term(terms, [&](const auto& t) {
+    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t p = (k + n - 1) % n, q = (k + 1) % n;
         const auto vf = t.forces(x[p], x[k], x[q]);

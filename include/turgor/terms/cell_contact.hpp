@@ -30,7 +30,7 @@ struct CellContactRepulsion {
   }
   /// f such that the force on the particle is f d (d from the segment's nearest point), for
   /// |d|^2 = r2 and contact length r0; 0 beyond r0.
-  [[nodiscard]] double factor(double r2, double r0) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double factor(double r2, double r0) const noexcept {
     if (r2 >= r0 * r0 || r2 <= 0.0) return 0.0;
     return strength * detail::lj84(r0, r2);
   }

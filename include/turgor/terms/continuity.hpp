@@ -19,7 +19,7 @@ struct Continuity {
   [[nodiscard]] static Continuity make(const Context&) noexcept {
     return {};
   }
-  [[nodiscard]] double density_rate(const SphPair& p) const noexcept { return p.v_ij.dot(p.grad); }
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double density_rate(const SphPair& p) const noexcept { return p.v_ij.dot(p.grad); }
 };
 
 }  // namespace turgor

@@ -37,7 +37,7 @@ struct Osmosis {
             cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential, mean,
             static_cast<int>(nf), c.parameters.osmosis_per_particle};
   }
-  [[nodiscard]] double mass_rate(std::size_t i) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double mass_rate(std::size_t i) const noexcept {
     const double p_i = per_particle ? pressure[i] : mean_pressure;
     return law.mass_rate(surface, density[i], p_i, osmotic_potential, fluid_count);
   }

@@ -48,7 +48,7 @@ struct PectinSpring {
     const PectinBond& b = bonds[k];
     return b.rest_length * 0.5 * (scale[static_cast<std::size_t>(b.cell_a)] + scale[static_cast<std::size_t>(b.cell_b)]);
   }
-  [[nodiscard]] double tension(double len, std::size_t k) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double tension(double len, std::size_t k) const noexcept {
     return stiffness * (len - rest_length(k));
   }
 };
@@ -67,7 +67,7 @@ struct PectinDashpot {
   [[nodiscard]] static double damping(double ratio, double stiffness, double m_a, double m_b) noexcept {
     return ratio * 2.0 * std::sqrt(stiffness * std::min(m_a, m_b));
   }
-  [[nodiscard]] Vec2 force(const Vec2& v_ab, std::size_t k) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE Vec2 force(const Vec2& v_ab, std::size_t k) const noexcept {
     const PectinBond& b = bonds[k];
     return -damping(ratio, stiffness, wall_mass[static_cast<std::size_t>(b.cell_a)],
                     wall_mass[static_cast<std::size_t>(b.cell_b)]) *

@@ -23,7 +23,7 @@ struct PressureGradient {
   [[nodiscard]] static PressureGradient make(const CellTermContext& c) noexcept {
     return {c.pressure_term.data(), c.inverse_height};
   }
-  [[nodiscard]] Vec2 acceleration(const SphPair& p) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE Vec2 acceleration(const SphPair& p) const noexcept {
     return sph::pressure_factor_from_terms(pressure_term[p.i], pressure_term[p.j], inverse_height) * p.grad;
   }
 };

@@ -6,8 +6,8 @@
 /// and to where its parameters come from. Its type states
 ///   - `using acts_on = ...;` one of the kinds below, and
 ///   - `static T make(const Context&)`, which builds it for one rate evaluation from the
-///     context of that evaluation (terms/context.hpp for a cell, tissue/tissue.hpp for a
-///     tissue),
+///     context of that evaluation (terms/context.hpp for a cell, TissueTermContext in
+///     terms/pectin.hpp for a tissue),
 /// plus the member the loop of its kind calls (the role concepts below). The loops in
 /// turgor/detail/ are the only code that iterates over pairs, bonds and vertices; a model is
 /// lists of terms (`TermList<...>`), and dropping a term is deleting it from its list.
@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "turgor/config.hpp"
 #include "turgor/core/types.hpp"
 
 namespace turgor {
@@ -86,12 +87,12 @@ template <class List, class Context>
 /// then costs and rounds exactly like the term written alone. `zero` is returned when no term
 /// is selected.
 template <template <class> class Selected, class R, class Tuple, class Eval>
-[[nodiscard]] inline R sum_terms(const Tuple& terms, const R& zero, Eval&& eval) {
+[[nodiscard]] TURGOR_ALWAYS_INLINE inline R sum_terms(const Tuple& terms, const R& zero, Eval&& eval) {
   R s = zero;
   bool started = false;  // constant after inlining: the branches fold away
   std::apply(
-      [&](const auto&... t) {
-        [[maybe_unused]] const auto add = [&](const auto& term) {
+      [&](const auto&... t) TURGOR_ALWAYS_INLINE {
+        [[maybe_unused]] const auto add = [&](const auto& term) TURGOR_ALWAYS_INLINE {
           if constexpr (Selected<std::remove_cvref_t<decltype(term)>>::value) {
             if (started) {
               s += eval(term);
@@ -119,8 +120,8 @@ inline constexpr bool any_term = []<class... Ts>(std::tuple<Ts...>*) {
 
 /// Calls `f(term)` for every term of a tuple, in order.
 template <class Tuple, class F>
-inline void for_each_term(const Tuple& terms, F&& f) {
-  std::apply([&](const auto&... t) { (f(t), ...); }, terms);
+TURGOR_ALWAYS_INLINE inline void for_each_term(const Tuple& terms, F&& f) {
+  std::apply([&](const auto&... t) TURGOR_ALWAYS_INLINE { (f(t), ...); }, terms);
 }
 
 // ---- Roles: what the loop of each kind calls ----------------------------------------------

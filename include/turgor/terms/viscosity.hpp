@@ -22,7 +22,7 @@ struct Viscosity {
     const double mu = c.parameters.viscosity;
     return {c.inverse_density.data(), 2.0 * mu * c.inverse_height, mu > 0.0};
   }
-  [[nodiscard]] Vec2 acceleration(const SphPair& p) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE Vec2 acceleration(const SphPair& p) const noexcept {
     if (!active) return Vec2::Zero();
     return sph::viscous_factor_from_inverses(mu_sum_over_height, inverse_density[p.i],
                                              inverse_density[p.j], p.grad_factor) *

@@ -27,7 +27,7 @@ struct WallSpring {
     const CellParameters& p = c.parameters;
     return {NeoHookeanWall(p.shear_modulus, p.height, p.wall_thickness, p.beta), c.numerics.segment_length};
   }
-  [[nodiscard]] double tension(double len, std::size_t /*k*/) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double tension(double len, std::size_t /*k*/) const noexcept {
     return law.tension(len / segment_length);
   }
 };
@@ -42,7 +42,7 @@ struct WallContraction {
     return {LinearContraction(c.numerics.contraction_stiffness, c.parameters.contraction_ratio),
             c.has_fresh_reference() ? c.fresh.segment_lengths.data() : nullptr, c.state.x_over_x0};
   }
-  [[nodiscard]] double tension(double len, std::size_t k) const noexcept {
+  [[nodiscard]] TURGOR_ALWAYS_INLINE double tension(double len, std::size_t k) const noexcept {
     if (fresh_length == nullptr) return 0.0;
     return law.tension(len, fresh_length[k], x_over_x0);
   }
@@ -52,7 +52,7 @@ struct WallDashpot {
   using acts_on = acts_on::WallBond;
   LinearDashpot law;
   [[nodiscard]] static WallDashpot make(const CellTermContext& c) { return {LinearDashpot(c.damping)}; }
-  [[nodiscard]] Vec2 force(const Vec2& v_kj, std::size_t /*k*/) const noexcept { return law.force(v_kj); }
+  [[nodiscard]] TURGOR_ALWAYS_INLINE Vec2 force(const Vec2& v_kj, std::size_t /*k*/) const noexcept { return law.force(v_kj); }
 };
 
 }  // namespace turgor
