@@ -7,10 +7,12 @@
 /// `DerivedNumerics` what follows from them for a given resolution (spacing, masses, h0, gamma,
 /// k_wc, f0, k_b). A 20 um and a 500 um cell are then the same scene at another size, not a
 /// retuning exercise. Defaults are the fresh apple cell of `materials/apple.hpp`.
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "turgor/core/error.hpp"
+#include "turgor/core/field.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/wall/neo_hookean.hpp"
 
@@ -56,71 +58,104 @@ struct CellParameters {
   double attraction_strength_ratio = 1.0;  ///< f0a / f0 of the fluid-wall attraction
   double attraction_cutoff_ratio = 2.0;    ///< rc / r0 of the fluid-wall attraction
 
-  /// Throws ParameterError naming the first invalid parameter, its value and valid range.
-  void validate() const {
-    if (wall_particles < 12)
-      throw ParameterError("wall_particles (n_w)", wall_particles,
-                           "[12, inf): fewer cannot close a wall around a fluid lattice");
-    detail::require_in_closed("smoothing_ratio (h0/dx)", smoothing_ratio, 0.5, 3.0);
-    detail::require_positive("hexagon_perimeter [m]", hexagon_perimeter);
-    detail::require_positive("height Z0 [m]", height);
-    detail::require_positive("wall_thickness T0 [m]", wall_thickness);
-    detail::require_positive("shear_modulus G [Pa]", shear_modulus);
-    detail::require_in_closed("beta (A.3)", beta, 0.0, 1.0);
-    detail::require_positive("wall_density [kg/m^3]", wall_density);
-    detail::require_non_negative("damping_ratio", damping_ratio);
-    detail::require_in_closed("wall_inertia_scale", wall_inertia_scale, 1e-3, 1e6);
-    detail::require_non_negative("bending_scale", bending_scale);
-    detail::require_non_negative("contraction_rigidity k_wc L0 [N]", contraction_rigidity);
-    detail::require_in_closed("contraction_ratio a/b", contraction_ratio, 0.0, 1.0);
-    detail::require_positive("fluid_density rho0 [kg/m^3]", fluid_density);
-    detail::require_positive("compression_modulus K [Pa]", compression_modulus);
-    detail::require_non_negative("viscosity mu [Pa s]", viscosity);
-    detail::require_positive("turgor P_T0 [Pa]", turgor);
-    if (!(osmotic_potential <= 0.0) || !std::isfinite(osmotic_potential))
-      throw ParameterError("osmotic_potential Pi [Pa]", osmotic_potential, "(-inf, 0]");
-    detail::require_non_negative("permeability L_p [m/(Pa s)]", permeability);
-    detail::require_positive("contact_strength_ratio", contact_strength_ratio);
-    detail::require_in_half_open("fluid_wall_contact_ratio (r0/dx)", fluid_wall_contact_ratio,
-                                 0.0, 1.0);
-    detail::require_in_half_open("wall_wall_contact_ratio (r0/L0)", wall_wall_contact_ratio, 0.0,
-                                 1.0);
-    detail::require_non_negative("attraction_strength_ratio", attraction_strength_ratio);
-    if (!(attraction_cutoff_ratio > 1.0) || !std::isfinite(attraction_cutoff_ratio))
-      throw ParameterError("attraction_cutoff_ratio (rc/r0)", attraction_cutoff_ratio,
-                           "(1, inf)");
-  }
+  /// Throws ParameterError naming the first invalid parameter, its value and valid range
+  /// (the ranges of `cell_fields`).
+  void validate() const;
+  friend bool operator==(const CellParameters&, const CellParameters&) = default;
 };
 
+/// Every primary parameter of a cell, in checkpoint and scene order: name, symbol, SI unit,
+/// valid range, meaning and scene key. Validation, checkpoints (`visit_fields`), scene files
+/// (scene/) and docs/scene.md are all read from this table; a field added to CellParameters
+/// is added here and nowhere else.
+inline constexpr std::array<Field<CellParameters>, 25> cell_fields{{
+    {.name = "wall_particles", .member = &CellParameters::wall_particles, .symbol = "n_w",
+     .range = range::at_least(12, "fewer cannot close a wall around a fluid lattice"),
+     .meaning = "wall particles per cell (a multiple of 6 for tissues)",
+     .scene = {"wall_particles"}},
+    {.name = "smoothing_ratio", .member = &CellParameters::smoothing_ratio, .symbol = "h0/dx",
+     .range = range::closed(0.5, 3.0), .meaning = "smoothing length per fluid spacing",
+     .scene = {"smoothing_ratio"}},
+    {.name = "hexagon_perimeter", .member = &CellParameters::hexagon_perimeter, .unit = "m",
+     .range = range::positive(), .meaning = "perimeter of the initial hexagon",
+     .scene = {"hexagon_perimeter_um", "um", -6}},
+    {.name = "height", .member = &CellParameters::height, .symbol = "Z0", .unit = "m",
+     .range = range::positive(), .meaning = "initial cell height",
+     .scene = {"height_um", "um", -6}},
+    {.name = "wall_thickness", .member = &CellParameters::wall_thickness, .symbol = "T0",
+     .unit = "m", .range = range::positive(), .meaning = "wall thickness",
+     .scene = {"wall_thickness_um", "um", -6}},
+    {.name = "shear_modulus", .member = &CellParameters::shear_modulus, .symbol = "G",
+     .unit = "Pa", .range = range::positive(), .meaning = "wall shear modulus",
+     .scene = {"shear_modulus_mpa", "MPa", 6}},
+    {.name = "beta", .member = &CellParameters::beta, .symbol = "(A.3)", .range = range::closed(0.0, 1.0),
+     .meaning = "beta of A.3 (0.5: cylindrical cells)", .scene = {"beta"}},
+    {.name = "wall_density", .member = &CellParameters::wall_density, .unit = "kg/m^3",
+     .range = range::positive(), .meaning = "wall density (sets wall inertia only)",
+     .scene = {"wall_density_kg_per_m3", "kg/m^3"}},
+    {.name = "damping_ratio", .member = &CellParameters::damping_ratio,
+     .range = range::non_negative(),
+     .meaning = "wall dashpot gamma as a fraction of critical damping 2 sqrt(k m)",
+     .scene = {"damping_ratio"}},
+    {.name = "wall_inertia_scale", .member = &CellParameters::wall_inertia_scale,
+     .range = range::closed(1e-3, 1e6),
+     .meaning = "relaxation lever: wall mass multiplier (gamma scales with its sqrt)",
+     .scene = {"wall_inertia_scale"}},
+    {.name = "bending_scale", .member = &CellParameters::bending_scale,
+     .range = range::non_negative(), .meaning = "k_b per beam value E Z0 T0^3/(6 L0), E = 3G",
+     .scene = {"bending_scale"}},
+    {.name = "contraction_rigidity", .member = &CellParameters::contraction_rigidity,
+     .symbol = "k_wc L0", .unit = "N", .range = range::non_negative(),
+     .meaning = "wall contraction of A.8, resolution-free (k_wc = this / L0)",
+     .scene = {"contraction_rigidity_n", "N"}},
+    {.name = "contraction_ratio", .member = &CellParameters::contraction_ratio, .symbol = "a/b",
+     .range = range::closed(0.0, 1.0), .meaning = "shape ratio of the wall contraction of A.8", .scene = {"contraction_ratio"}},
+    {.name = "fluid_density", .member = &CellParameters::fluid_density, .symbol = "rho0",
+     .unit = "kg/m^3", .range = range::positive(), .meaning = "fluid density",
+     .scene = {"fluid_density_kg_per_m3", "kg/m^3"}},
+    {.name = "compression_modulus", .member = &CellParameters::compression_modulus,
+     .symbol = "K", .unit = "Pa", .range = range::positive(),
+     .meaning = "fluid compression modulus", .scene = {"compression_modulus_mpa", "MPa", 6}},
+    {.name = "viscosity", .member = &CellParameters::viscosity, .symbol = "mu", .unit = "Pa s",
+     .range = range::non_negative(), .meaning = "fluid viscosity",
+     .scene = {"viscosity_pa_s", "Pa s"}},
+    {.name = "turgor", .member = &CellParameters::turgor, .symbol = "P_T0", .unit = "Pa",
+     .range = range::positive(), .meaning = "fresh turgor", .scene = {"turgor_kpa", "kPa", 3}},
+    {.name = "osmotic_potential", .member = &CellParameters::osmotic_potential, .symbol = "Pi",
+     .unit = "Pa", .range = range::non_positive(), .meaning = "osmotic potential of the fresh state",
+     .scene = {"osmotic_potential_kpa", "kPa", 3}},
+    {.name = "permeability", .member = &CellParameters::permeability, .symbol = "L_p",
+     .unit = "m/(Pa s)", .range = range::non_negative(),
+     .meaning = "wall permeability (inflated: sets only how fast osmosis equilibrates)",
+     .scene = {"permeability_m_per_pa_s", "m/(Pa s)"}},
+    {.name = "osmosis_per_particle", .member = &CellParameters::osmosis_per_particle,
+     .meaning = "A.18 driven by each particle's pressure (true) or the cell's mean (false)",
+     .scene = {"osmosis_per_particle"}},
+    {.name = "contact_strength_ratio", .member = &CellParameters::contact_strength_ratio,
+     .range = range::positive(), .meaning = "LJ strength f0 / (|P_T0| dx Z0 r0)",
+     .scene = {"contact_strength_ratio"}},
+    {.name = "fluid_wall_contact_ratio", .member = &CellParameters::fluid_wall_contact_ratio,
+     .symbol = "r0/dx", .range = range::half_open(0.0, 1.0),
+     .meaning = "contact length of fluid-wall and fluid-virtual repulsion per spacing",
+     .scene = {"fluid_wall_contact_ratio"}},
+    {.name = "wall_wall_contact_ratio", .member = &CellParameters::wall_wall_contact_ratio,
+     .symbol = "r0/L0", .range = range::half_open(0.0, 1.0),
+     .meaning = "contact length of non-bonded wall-wall repulsion per segment", .scene = {"wall_wall_contact_ratio"}},
+    {.name = "attraction_strength_ratio", .member = &CellParameters::attraction_strength_ratio,
+     .symbol = "f0a/f0", .range = range::non_negative(),
+     .meaning = "strength of the fluid-wall attraction", .scene = {"attraction_strength_ratio"}},
+    {.name = "attraction_cutoff_ratio", .member = &CellParameters::attraction_cutoff_ratio,
+     .symbol = "rc/r0", .range = range::above(1.0),
+     .meaning = "cutoff of the fluid-wall attraction", .scene = {"attraction_cutoff_ratio"}},
+}};
+
+inline void CellParameters::validate() const { validate_fields(cell_fields, *this); }
+
 /// Passes every primary parameter to `ar(name, field)` (io/checkpoint.hpp's archive
-/// interface), in a fixed order. A field added to CellParameters must be added here too.
+/// interface) as "cell.<name>", in the order of `cell_fields`.
 template <class Archive>
 void visit_fields(Archive& ar, CellParameters& p) {
-  ar("cell.wall_particles", p.wall_particles);
-  ar("cell.smoothing_ratio", p.smoothing_ratio);
-  ar("cell.hexagon_perimeter", p.hexagon_perimeter);
-  ar("cell.height", p.height);
-  ar("cell.wall_thickness", p.wall_thickness);
-  ar("cell.shear_modulus", p.shear_modulus);
-  ar("cell.beta", p.beta);
-  ar("cell.wall_density", p.wall_density);
-  ar("cell.damping_ratio", p.damping_ratio);
-  ar("cell.wall_inertia_scale", p.wall_inertia_scale);
-  ar("cell.bending_scale", p.bending_scale);
-  ar("cell.contraction_rigidity", p.contraction_rigidity);
-  ar("cell.contraction_ratio", p.contraction_ratio);
-  ar("cell.fluid_density", p.fluid_density);
-  ar("cell.compression_modulus", p.compression_modulus);
-  ar("cell.viscosity", p.viscosity);
-  ar("cell.turgor", p.turgor);
-  ar("cell.osmotic_potential", p.osmotic_potential);
-  ar("cell.permeability", p.permeability);
-  ar("cell.osmosis_per_particle", p.osmosis_per_particle);
-  ar("cell.contact_strength_ratio", p.contact_strength_ratio);
-  ar("cell.fluid_wall_contact_ratio", p.fluid_wall_contact_ratio);
-  ar("cell.wall_wall_contact_ratio", p.wall_wall_contact_ratio);
-  ar("cell.attraction_strength_ratio", p.attraction_strength_ratio);
-  ar("cell.attraction_cutoff_ratio", p.attraction_cutoff_ratio);
+  visit_field_table(ar, cell_fields, p, "cell.");
 }
 
 /// Numerics that follow from CellParameters (all SI).
