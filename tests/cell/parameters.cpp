@@ -4,11 +4,20 @@
 
 #include "../support/approx.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/materials/apple.hpp"
+#include "turgor/tissue/parameters.hpp"
 
 namespace {
 /// Returns the message of the ParameterError `f` throws, or "" if it throws nothing.
@@ -88,4 +97,80 @@ TEST_CASE("masses, X/X0 and imposed states outside their ranges are refused by n
   s = cell.state();
   s.permeability = -1.0;
   CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("L_p"), turgor::ParameterError);
+}
+
+TEST_CASE("the field tables name every parameter once, and validate() checks each one's range") {
+  std::vector<std::string_view> names, keys;
+  for (const auto& f : turgor::cell_fields) {
+    names.push_back(f.name);
+    keys.push_back(f.scene.key);
+  }
+  std::sort(names.begin(), names.end());
+  std::sort(keys.begin(), keys.end());
+  CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
+  CHECK(std::adjacent_find(keys.begin(), keys.end()) == keys.end());
+  // One field per member: the fields' sizes account for the struct up to its padding (one int
+  // and one bool padded to 8 bytes each); a member missing from the table leaves 8 more.
+  std::size_t bytes = 0;
+  for (const auto& f : turgor::cell_fields)
+    bytes += f.is_bool() ? sizeof(bool) : f.is_integer() ? sizeof(int) : sizeof(double);
+  CHECK(bytes <= sizeof(turgor::CellParameters));
+  CHECK(sizeof(turgor::CellParameters) - bytes < sizeof(double) * 2);
+
+  for (const auto& f : turgor::cell_fields) {
+    if (f.is_bool()) continue;
+    CAPTURE(f.name);
+    turgor::CellParameters p = turgor::materials::apple(48);
+    CHECK_NOTHROW(f.check(f.get(p)));
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_reference_t<decltype(p.*member)>;
+          if constexpr (std::is_same_v<T, int>) p.*member = static_cast<int>(f.range.lo) - 1;
+          else if constexpr (std::is_same_v<T, double>) p.*member = std::nan("");
+        },
+        f.member);
+    const std::string msg = error_of([&] { p.validate(); });
+    CAPTURE(msg);
+    CHECK(msg.find(std::string("'").append(f.label()).append("'")) != std::string::npos);
+    CHECK(msg.find(f.range.text()) != std::string::npos);
+  }
+}
+
+namespace {
+/// Records the names and types an archive is given.
+struct NameRecorder {
+  std::vector<std::string> names;
+  template <class T>
+  void operator()(std::string_view name, T&) {
+    names.emplace_back(name);
+  }
+};
+}  // namespace
+
+TEST_CASE("visit_fields passes every field as cell.<name>, in table order") {
+  turgor::CellParameters p;
+  NameRecorder r;
+  turgor::visit_fields(r, p);
+  REQUIRE(r.names.size() == turgor::cell_fields.size());
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    CHECK(r.names[i] == std::string("cell.").append(turgor::cell_fields[i].name));
+  CHECK(r.names.front() == "cell.wall_particles");
+  CHECK(r.names.back() == "cell.attraction_cutoff_ratio");
+  turgor::TissueParameters t;
+  NameRecorder rt;
+  turgor::visit_fields(rt, t);
+  CHECK(rt.names == std::vector<std::string>{"tissue.pectin_thickness", "tissue.pectin_stiffness_ratio",
+                                             "tissue.contact_strength_ratio", "tissue.pectin_damping_ratio"});
+}
+
+TEST_CASE("ranges print as the messages have always read") {
+  CHECK(turgor::range::positive().text() == "(0, inf)");
+  CHECK(turgor::range::non_negative().text() == "[0, inf)");
+  CHECK(turgor::range::non_positive().text() == "(-inf, 0]");
+  CHECK(turgor::range::closed(1e-3, 1e6).text() == "[0.001, 1e+06]");
+  CHECK(turgor::range::half_open(0.0, 1.0).text() == "(0, 1]");
+  CHECK(turgor::range::at_least(12, "why").text() == "[12, inf): why");
+  CHECK_FALSE(turgor::range::non_negative().contains(std::numeric_limits<double>::infinity()));
+  CHECK(turgor::range::closed(0.0, 1.0).contains(1.0));
+  CHECK_FALSE(turgor::range::above(1.0).contains(1.0));
 }
