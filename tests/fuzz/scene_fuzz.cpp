@@ -1,4 +1,4 @@
-// libFuzzer target for the scene parser (include/turgor/scene/scene.hpp).
+// libFuzzer target for the scene parser (include/turgor/scene/parse.hpp).
 //
 // Contract: any bytes are either a scene or a SceneError; nothing else may come out (another
 // exception escapes and aborts: libFuzzer reports it as a crash). A scene that parses must

@@ -175,7 +175,7 @@ TEST_CASE("the file applies on top of the program's defaults") {
   CHECK(s.method == sc::Method::fixed_mass);
   CHECK(s.output.directory == "program_out");
   CHECK(s.cell.contraction_ratio == 0.4);
-  CHECK(s.cell.turgor_kpa == 100.0);
+  CHECK(s.cell.turgor == 100e3);  // the Scene holds SI
   // Naming a material restarts [cell] and [tissue] from its preset.
   const sc::Scene g = sc::parse_scene("material = \"grape\"\n", "grape.toml", defaults);
   CHECK(sc::to_material(g).cell.turgor == turgor::materials::grape_material().cell.turgor);
@@ -220,7 +220,7 @@ TEST_CASE("wrong types are refused with the value and the expected type") {
   CHECK(contains(f, "'cell.wall_particles'"));
   CHECK(contains(f, "an integer"));
   CHECK(contains(f, "96.0"));
-  CHECK(sc::parse_scene("[cell]\nturgor_kpa = 200\n", "int.toml").cell.turgor_kpa == 200.0);
+  CHECK(sc::parse_scene("[cell]\nturgor_kpa = 200\n", "int.toml").cell.turgor == 200e3);
   CHECK(contains(error_of("method = 1\n"), "'method'"));
   CHECK(contains(error_of("states = 0.5\n"), "an array"));
   CHECK(contains(error_of("states = [1.0, \"x\"]\n"), "'states[1]'"));
@@ -298,7 +298,7 @@ TEST_CASE("load_scene reads files and names the ones it cannot read") {
   }
   const sc::Scene s = sc::load_scene(file);
   CHECK(s.method == sc::Method::fixed_mass);
-  CHECK(s.cell.turgor_kpa == 180.0);
+  CHECK(s.cell.turgor == 180e3);
   const std::filesystem::path missing = dir.path / "missing.toml";
   try {
     (void)sc::load_scene(missing);
@@ -343,7 +343,7 @@ TEST_CASE("validate checks scenes changed in code, e.g. by command-line options"
 }
 
 TEST_CASE("non-ASCII characters: only in comments and one-line strings") {
-  // toml++ 3.3.0 has undefined behaviour on some of these outside strings (see scene.hpp).
+  // toml++ 3.3.0 has undefined behaviour on some of these outside strings (see scene/document.hpp).
   const std::string m = error_of("[cell]\nheight_um = 5\xc2\xb5m\n", "micro.toml");
   CHECK(contains(m, "micro.toml:2:14:"));
   CHECK(contains(m, "non-ASCII"));
@@ -362,4 +362,35 @@ TEST_CASE("a quote inside a bare value does not open a string for non-ASCII char
   CHECK(contains(error_of("x = [1, a=\"\xc3\xa9\"]\n"), "non-ASCII"));
   CHECK(sc::parse_scene("output = {directory=\"\xc3\xa9\", figures=false}\n", "i.toml").output.directory ==
         "\xc3\xa9");
+}
+
+TEST_CASE("[cell] and [tissue] are SI in the Scene, and print back as the file wrote them") {
+  const sc::Scene s = sc::parse_scene("[cell]\nheight_um = 0.3\nturgor_kpa = 150\n[tissue]\npectin_thickness_um = 1.3\n",
+                                      "si.toml");
+  CHECK(s.cell.height == 0.3 / 1e6);  // one division by the exact power of ten
+  CHECK(s.cell.turgor == 150e3);
+  CHECK(s.tissue.pectin_thickness == 1.3 / 1e6);
+  const std::string text = sc::to_toml(s);
+  CHECK(contains(text, "\nheight_um = 0.3 "));
+  CHECK(contains(text, "\npectin_thickness_um = 1.3 "));
+  // A value changed in code prints from SI.
+  sc::Scene changed = s;
+  changed.cell.height = 5e-5;
+  CHECK(contains(sc::to_toml(changed), "\nheight_um = " + sc::detail::format_double(5e-5 * 1e6) + " "));
+  CHECK(sc::to_material(changed).cell.height == 5e-5);
+}
+
+TEST_CASE("every field of the tables is a key of the printed scene, with its range") {
+  const sc::Scene defaults;
+  const std::string text = sc::to_toml(defaults);
+  sc::for_each_field(defaults, [&](std::string_view section, const auto& f, const auto&) {
+    CAPTURE(f.scene.key);
+    const std::size_t table = text.find("\n[" + std::string(section) + "]\n");
+    REQUIRE(table != std::string::npos);
+    const std::size_t at = text.find("\n" + std::string(f.scene.key) + " = ", table);
+    REQUIRE(at != std::string::npos);
+    CHECK(text.find("\n[", table + 1) > at);  // in its own table
+    const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+    CHECK(contains(line, sc::detail::scene_range(f)));
+  });
 }

@@ -1,0 +1,108 @@
+#pragma once
+/// \file
+/// Checks a Scene against every valid range (the field tables' ranges for [cell] and [tissue])
+/// and turns it into a materials::Material. Errors are SceneError naming the source and, for
+/// keys read from a file, their line.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "turgor/core/error.hpp"
+#include "turgor/materials/materials.hpp"
+#include "turgor/scene/format.hpp"
+#include "turgor/scene/schema.hpp"
+
+namespace turgor::scene {
+namespace detail {
+
+/// Checks every value of `s`; messages name `source` and the locations in `at`. Returns the
+/// material of the scene.
+[[nodiscard]] inline materials::Material check(const Scene& s, const std::string& source,
+                                               const Locations& at) {
+  const auto bad = [&](std::string_view key, const std::string& value, const std::string& why) {
+    fail(source, at.find(key), key, "value " + value + " is invalid: " + why);
+  };
+  const auto& names = materials::material_names;
+  if (std::find(names.begin(), names.end(), s.material) == names.end())
+    bad("material", quote(s.material), "valid materials: apple, potato, carrot, grape");
+  if (s.cell.wall_particles < 12 || s.cell.wall_particles > max_wall_particles)
+    bad("cell.wall_particles", std::to_string(s.cell.wall_particles),
+        std::string("valid range: [12, ").append(std::to_string(max_wall_particles)).append("]"));
+  for_each_field(s, [&](std::string_view section, const auto& field, const auto& object) {
+    if (field.is_bool() || field.is_integer()) return;
+    const double si = field.get(object);
+    try {
+      field.check(si);
+    } catch (const ParameterError& e) {
+      const double value = scene_value(s, section, field, object);
+      std::string why = e.what();
+      if (field.scene.exponent != 0)
+        why += " (checked in SI: " + format_double(value) + " " + std::string(field.scene.unit) +
+               " = " + format_double(si) + " " + std::string(field.unit) + ")";
+      bad(dotted(section, field.scene.key), format_double(value), why);
+    }
+  });
+  const materials::Material m{s.material, s.cell, s.tissue, s.fresh_moisture_dry_basis};
+
+  if (s.states.empty()) bad("states", "[]", "valid range: at least one state");
+  for (std::size_t i = 0; i < s.states.size(); ++i)
+    if (!(s.states[i] > 0.0 && s.states[i] <= 1.0))
+      fail(source, at.find("states"), "states[" + std::to_string(i) + "]",
+           "value " + format_double(s.states[i]) + " is out of range; valid range: (0, 1]");
+  try {
+    turgor::validate(case_hardening_profile(s));
+  } catch (const ParameterError& e) {
+    bad("case_hardening.fractions", format_list(s.case_hardening), e.what());
+  }
+  if (s.relaxation.max_steps < 1 || s.relaxation.max_steps > 100000000)
+    bad("relaxation.max_steps", std::to_string(s.relaxation.max_steps), "valid range: [1, 100000000]");
+  if (s.relaxation.kinetic_damping < 0 || s.relaxation.kinetic_damping > 1000000)
+    bad("relaxation.kinetic_damping", std::to_string(s.relaxation.kinetic_damping),
+        "valid range: [0, 1000000]");
+  const double at_tol = s.relaxation.area_drift_tolerance;
+  const double ke_tol = s.relaxation.kinetic_energy_tolerance;
+  if (!(at_tol > 0.0) || !std::isfinite(at_tol))
+    bad("relaxation.area_drift_tolerance", format_double(at_tol), "valid range: (0, inf)");
+  if (!(ke_tol > 0.0) || !std::isfinite(ke_tol))
+    bad("relaxation.kinetic_energy_tolerance", format_double(ke_tol), "valid range: (0, inf)");
+  if (s.output.directory.empty()) bad("output.directory", "\"\"", "must not be empty");
+  const LayoutSection& l = s.layout;
+  if (l.rows < 1 || l.rows > 1000) bad("layout.rows", std::to_string(l.rows), "valid range: [1, 1000]");
+  if (l.columns < 1 || l.columns > 1000)
+    bad("layout.columns", std::to_string(l.columns), "valid range: [1, 1000]");
+  if (l.kind == LayoutKind::block && l.rows * l.columns > 10000)
+    bad("layout.rows", std::to_string(l.rows) + " x " + std::to_string(l.columns) + " columns",
+        "valid range: at most 10000 cells");
+  if (l.positions.size() > 10000)
+    bad("layout.positions", std::to_string(l.positions.size()) + " positions",
+        "valid range: [1, 10000] cells");
+  for (const LatticePosition& p : l.positions)
+    if (std::abs(p.row) > 10000 || std::abs(p.column) > 10000)
+      bad("layout.positions", "[" + std::to_string(p.row) + ", " + std::to_string(p.column) + "]",
+          "valid range: rows and columns in [-10000, 10000]");
+  try {
+    (void)tissue_layout(s, m);
+  } catch (const ParameterError& e) {
+    bad("layout", std::string(name(l.kind)), e.what());
+  }
+  return m;
+}
+
+}  // namespace detail
+
+/// Checks every value of a Scene built or changed in code (e.g. by command-line options);
+/// messages name `source_name`. Throws SceneError.
+inline void validate(const Scene& s, std::string_view source_name = "scene") {
+  (void)detail::check(s, std::string(source_name), {});
+}
+
+/// The material of the scene: its [cell] and [tissue] values under the name of its preset.
+/// Checks every value; throws SceneError.
+[[nodiscard]] inline materials::Material to_material(const Scene& s) {
+  return detail::check(s, "scene", {});
+}
+
+}  // namespace turgor::scene

@@ -1,0 +1,95 @@
+#pragma once
+/// \file
+/// Writes a Scene as TOML: every key, each with a comment giving its meaning, unit and valid
+/// range. `parse_scene(to_toml(s), ...)` gives back `s`, and printing that gives the same text
+/// (numbers use the shortest round-trip form of std::to_chars; [cell] and [tissue] values are
+/// printed as the file wrote them).
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "turgor/scene/format.hpp"
+#include "turgor/scene/schema.hpp"
+
+namespace turgor::scene {
+namespace detail {
+
+/// The TOML value of key `key` of table `section` (a key of `other_keys`); "" for a key that
+/// is never printed (`resolution`).
+[[nodiscard]] inline std::string value_text(const Scene& s, std::string_view section,
+                                            std::string_view key) {
+  const std::string k = dotted(section, key);
+  if (k == "material") return quote(s.material);
+  if (k == "method") return quote(name(s.method));
+  if (k == "states") return format_list(s.states);
+  if (k == "output.directory") return quote(s.output.directory);
+  if (k == "output.figures") return s.output.figures ? "true" : "false";
+  if (k == "relaxation.max_steps") return std::to_string(s.relaxation.max_steps);
+  if (k == "relaxation.kinetic_damping") return std::to_string(s.relaxation.kinetic_damping);
+  if (k == "relaxation.area_drift_tolerance") return format_double(s.relaxation.area_drift_tolerance);
+  if (k == "relaxation.kinetic_energy_tolerance")
+    return format_double(s.relaxation.kinetic_energy_tolerance);
+  if (k == "layout.kind") return quote(name(s.layout.kind));
+  if (k == "layout.rows") return std::to_string(s.layout.rows);
+  if (k == "layout.columns") return std::to_string(s.layout.columns);
+  if (k == "layout.positions") {
+    std::string p = "[";
+    for (std::size_t i = 0; i < s.layout.positions.size(); ++i)
+      p += (i ? ", [" : "[") + std::to_string(s.layout.positions[i].row) + ", " +
+           std::to_string(s.layout.positions[i].column) + "]";
+    return p + "]";
+  }
+  if (k == "case_hardening.fractions") return format_list(s.case_hardening);
+  return {};
+}
+
+/// The TOML value of a [cell] or [tissue] field, in its key's unit.
+template <class P>
+[[nodiscard]] std::string value_text(const Scene& s, std::string_view section,
+                                     const Field<P>& field, const P& object) {
+  if (field.is_bool()) return field.get(object) != 0.0 ? "true" : "false";
+  if (field.is_integer()) return std::to_string(static_cast<long long>(field.get(object)));
+  return format_double(scene_value(s, section, field, object));
+}
+
+/// The printed comment of a field: "P_T0, fresh turgor [kPa], (0, inf)".
+template <class P>
+[[nodiscard]] std::string comment(const Field<P>& field) {
+  std::string c;
+  if (!field.symbol.empty() && field.symbol.front() != '(') c.append(field.symbol).append(", ");
+  c.append(field.meaning);
+  if (!field.scene.unit.empty()) c.append(" [").append(field.scene.unit).append("]");
+  return c + ", " + scene_range(field);
+}
+
+}  // namespace detail
+
+/// The scene as TOML: every parameter, each with a comment giving its unit, meaning and valid
+/// range.
+[[nodiscard]] inline std::string to_toml(const Scene& s) {
+  std::ostringstream o;
+  const auto line = [&](std::string_view key, const std::string& value, std::string_view note) {
+    std::string kv = std::string(key) + " = " + value;
+    if (kv.size() < 38) kv.resize(38, ' ');
+    o << kv << "  # " << note << '\n';
+  };
+  o << "# turgor scene (docs/scene.md): every parameter of a run. Keys carry their unit in the\n"
+       "# name (_um, _kpa, _mpa, ...); keys without one are dimensionless. Accepted by --scene.\n";
+  for (std::string_view section : sections) {
+    if (!section.empty()) o << "\n[" << section << "]\n";
+    for (const KeyDoc& k : other_keys) {
+      if (k.section != section) continue;
+      const std::string value = detail::value_text(s, section, k.key);
+      if (value.empty()) o << "# " << k.key << " = " << k.meaning << '\n';  // resolution
+      else line(k.key, value, k.meaning);
+    }
+    for_each_field(s, [&](std::string_view table, const auto& field, const auto& object) {
+      if (table == section)
+        line(field.scene.key, detail::value_text(s, table, field, object), detail::comment(field));
+    });
+  }
+  return o.str();
+}
+
+}  // namespace turgor::scene
