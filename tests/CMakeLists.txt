@@ -12,6 +12,7 @@ file(GLOB_RECURSE TURGOR_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER TURGOR_TEST_SOURCES EXCLUDE REGEX "/package/")
 list(FILTER TURGOR_TEST_SOURCES EXCLUDE REGEX "/fuzz/")  # built below, not doctest files
+list(FILTER TURGOR_TEST_SOURCES EXCLUDE REGEX "/scene/scene_doc\\.cpp$")  # a program, below
 if(NOT TARGET turgor::scene)
   list(FILTER TURGOR_TEST_SOURCES EXCLUDE REGEX "/scene/")  # needs toml++
 endif()
@@ -81,7 +82,25 @@ if(TARGET turgor::scene)
     target_link_options(scene_fuzz PRIVATE ${fuzz_flags})
     turgor_set_warnings(scene_fuzz)
   endif()
-elseif(TURGOR_BUILD_FUZZERS)
+endif()
+
+# docs/scene.md is generated from the parameter field tables by scene_doc; the test fails when
+# the committed file differs, and update_scene_doc rewrites it.
+if(TARGET turgor::scene)
+  add_executable(scene_doc scene/scene_doc.cpp)
+  target_link_libraries(scene_doc PRIVATE turgor::scene)
+  turgor_set_warnings(scene_doc)
+  add_test(NAME scene_doc_current
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:scene_doc> -DDOC=${PROJECT_SOURCE_DIR}/docs/scene.md
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene.md -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/scene/doc_check.cmake)
+  set_tests_properties(scene_doc_current PROPERTIES LABELS "fast")
+  add_custom_target(update_scene_doc
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:scene_doc> -DDOC=${PROJECT_SOURCE_DIR}/docs/scene.md
+      -DUPDATE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/scene/doc_check.cmake
+    DEPENDS scene_doc COMMENT "Writing docs/scene.md from the parameter field tables" VERBATIM)
+endif()
+if(NOT TARGET turgor::scene AND TURGOR_BUILD_FUZZERS)
   message(FATAL_ERROR "TURGOR_BUILD_FUZZERS needs toml++ (libtomlplusplus-dev)")
 endif()
 turgor_set_warnings(turgor_header_check)
