@@ -45,29 +45,43 @@ if(TURGOR_USE_OPENMP AND OpenMP_CXX_FOUND)
   set(TURGOR_WITH_OPENMP ON)
 endif()
 
-# Optional component: scene files (include/turgor/scene/scene.hpp) need toml++ (Debian
+# Optional component turgor::scene: scene files (include/turgor/scene/) need toml++ (Debian
 # libtomlplusplus-dev). It is used header-only (TOML_HEADER_ONLY=1), not through the package's
 # CMake target, which links its shared library: instrumented builds (sanitizers, the fuzzer)
 # then compile the parser with the same flags as the code that calls it. turgor::turgor itself
-# still needs only Eigen; turgor::scene is for the project's own examples and tests.
-find_path(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h)
-if(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR)
+# still needs only Eigen. The installed package finds toml++ again when a consumer asks for the
+# component (cmake/turgorConfig.cmake.in), so no path of this machine is exported.
+find_path(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h
+  DOC "Folder holding toml++/toml.h (Debian libtomlplusplus-dev), for turgor::scene")
+if(TURGOR_TOMLPLUSPLUS_INCLUDE_DIR AND EXISTS "${TURGOR_TOMLPLUSPLUS_INCLUDE_DIR}/toml++/toml.h")
   add_library(turgor_scene INTERFACE)
   add_library(turgor::scene ALIAS turgor_scene)
+  set_target_properties(turgor_scene PROPERTIES EXPORT_NAME scene)
   target_link_libraries(turgor_scene INTERFACE turgor::turgor)
-  target_include_directories(turgor_scene SYSTEM INTERFACE ${TURGOR_TOMLPLUSPLUS_INCLUDE_DIR})
+  target_include_directories(turgor_scene SYSTEM INTERFACE
+    $<BUILD_INTERFACE:${TURGOR_TOMLPLUSPLUS_INCLUDE_DIR}>)
   target_compile_definitions(turgor_scene INTERFACE TOML_HEADER_ONLY=1)
+  set(TURGOR_WITH_SCENE ON)
 else()
-  message(STATUS "turgor: toml++ not found (libtomlplusplus-dev): no scene files, no scene tests")
+  set(TURGOR_WITH_SCENE OFF)
+  message(STATUS "turgor: toml++ not found (libtomlplusplus-dev): no turgor::scene, no scene tests")
 endif()
 # libFuzzer target for the scene parser (tests/fuzz, scripts/fuzz.sh); needs clang++.
 option(TURGOR_BUILD_FUZZERS "Build the libFuzzer targets (clang++ only)" OFF)
 
-# Package export: find_package(turgor CONFIG REQUIRED) from an install prefix or the build tree.
+# Package export: find_package(turgor CONFIG REQUIRED [COMPONENTS scene]) from an install
+# prefix or the build tree. turgor::scene is its own export set, loaded by the config file only
+# when toml++ is found.
 set(TURGOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/turgor)
 install(TARGETS turgor EXPORT turgorTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT turgorTargets NAMESPACE turgor:: DESTINATION ${TURGOR_CMAKE_DIR})
+export(EXPORT turgorTargets NAMESPACE turgor:: FILE ${PROJECT_BINARY_DIR}/turgorTargets.cmake)
+if(TURGOR_WITH_SCENE)
+  install(TARGETS turgor_scene EXPORT turgorSceneTargets)
+  install(EXPORT turgorSceneTargets NAMESPACE turgor:: DESTINATION ${TURGOR_CMAKE_DIR})
+  export(EXPORT turgorSceneTargets NAMESPACE turgor:: FILE ${PROJECT_BINARY_DIR}/turgorSceneTargets.cmake)
+endif()
 configure_package_config_file(cmake/turgorConfig.cmake.in
   ${PROJECT_BINARY_DIR}/turgorConfig.cmake INSTALL_DESTINATION ${TURGOR_CMAKE_DIR})
 # ARCH_INDEPENDENT: a header-only package fits 32- and 64-bit consumers alike.
@@ -75,7 +89,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/turgorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/turgorConfig.cmake ${PROJECT_BINARY_DIR}/turgorConfigVersion.cmake
   DESTINATION ${TURGOR_CMAKE_DIR})
-export(EXPORT turgorTargets NAMESPACE turgor:: FILE ${PROJECT_BINARY_DIR}/turgorTargets.cmake)
 
 if(TURGOR_BUILD_TESTS OR TURGOR_BUILD_EXAMPLES OR TURGOR_BUILD_BENCHMARKS)
   include(cmake/TurgorWarnings.cmake)
