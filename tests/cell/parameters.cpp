@@ -17,6 +17,7 @@
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/materials/apple.hpp"
+#include "turgor/cell/state.hpp"
 #include "turgor/tissue/parameters.hpp"
 
 namespace {
@@ -93,7 +94,7 @@ TEST_CASE("masses, X/X0 and imposed states outside their ranges are refused by n
   CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("1.01"), turgor::ParameterError);
   s = cell.state();
   s.osmotic_potential = 10.0;
-  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("osmotic potential"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("Pi [Pa]"), turgor::ParameterError);
   s = cell.state();
   s.permeability = -1.0;
   CHECK_THROWS_WITH_AS(cell.set_state(s), doctest::Contains("L_p"), turgor::ParameterError);
@@ -173,4 +174,23 @@ TEST_CASE("ranges print as the messages have always read") {
   CHECK_FALSE(turgor::range::non_negative().contains(std::numeric_limits<double>::infinity()));
   CHECK(turgor::range::closed(0.0, 1.0).contains(1.0));
   CHECK_FALSE(turgor::range::above(1.0).contains(1.0));
+}
+
+TEST_CASE("CellState: its field table checks each value and names it as the checkpoint does") {
+  turgor::CellState s;
+  CHECK_NOTHROW(s.validate());
+  s.x_over_x0 = 0.0;
+  CHECK_THROWS_WITH_AS(s.validate(), doctest::Contains("X/X0' = 0 is invalid; valid range: (0, 1]"),
+                       turgor::ParameterError);
+  s = {};
+  s.turgor = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(s.validate(), turgor::ParameterError);
+  s = {};
+  s.attraction_cutoff_ratio = 1.0;
+  CHECK_THROWS_WITH_AS(s.validate(), doctest::Contains("(1, inf)"), turgor::ParameterError);
+  NameRecorder r;
+  turgor::visit_fields(r, s);
+  CHECK(r.names == std::vector<std::string>{"state.x_over_x0", "state.turgor", "state.osmotic_potential",
+                                            "state.permeability", "state.attraction_strength_ratio",
+                                            "state.attraction_cutoff_ratio"});
 }

@@ -1,7 +1,10 @@
 #pragma once
 /// \file
 /// The drying state a cell is relaxed in, and the fresh reference it is measured against.
+#include <array>
 #include <vector>
+
+#include "turgor/core/field.hpp"
 
 namespace turgor {
 
@@ -13,7 +16,38 @@ struct CellState {
   double permeability = 0.0;       ///< L_p in use [m Pa^-1 s^-1]; 0 closes the wall
   double attraction_strength_ratio = 1.0;  ///< f0a / f0
   double attraction_cutoff_ratio = 2.0;    ///< rc / r0
+
+  /// Throws ParameterError naming the first invalid value, its value and valid range.
+  void validate() const;
+  friend bool operator==(const CellState&, const CellState&) = default;
 };
+
+/// Every value of a drying state, as `cell_fields` (cell/parameters.hpp) for the parameters.
+inline constexpr std::array<Field<CellState>, 6> state_fields{{
+    {.name = "x_over_x0", .member = &CellState::x_over_x0, .symbol = "X/X0",
+     .range = range::half_open(0.0, 1.0), .meaning = "normalised moisture content"},
+    {.name = "turgor", .member = &CellState::turgor, .symbol = "P_T", .unit = "Pa",
+     .meaning = "turgor of A.13 in this state (finite)"},
+    {.name = "osmotic_potential", .member = &CellState::osmotic_potential, .symbol = "Pi",
+     .unit = "Pa", .range = range::non_positive(), .meaning = "osmotic potential of A.18"},
+    {.name = "permeability", .member = &CellState::permeability, .symbol = "L_p",
+     .unit = "m/(Pa s)", .range = range::non_negative(),
+     .meaning = "wall permeability in use; 0 closes the wall"},
+    {.name = "attraction_strength_ratio", .member = &CellState::attraction_strength_ratio,
+     .symbol = "f0a/f0", .range = range::non_negative(),
+     .meaning = "strength of the fluid-wall attraction"},
+    {.name = "attraction_cutoff_ratio", .member = &CellState::attraction_cutoff_ratio,
+     .symbol = "rc/r0", .range = range::above(1.0), .meaning = "cutoff of the fluid-wall attraction"},
+}};
+
+inline void CellState::validate() const { validate_fields(state_fields, *this); }
+
+/// Passes every value of the state to `ar(name, field)` as "state.<name>", in table order (the
+/// names and order of the cell checkpoint).
+template <class Archive>
+void visit_fields(Archive& ar, CellState& s) {
+  visit_field_table(ar, state_fields, s, "state.");
+}
 
 /// The relaxed fresh state, recorded once: every dried state is measured against it and the
 /// contraction of A.8 uses its segment lengths as L0'.
