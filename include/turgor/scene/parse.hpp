@@ -158,7 +158,8 @@ inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml
                         std::optional<Resolution> resolution) {
   const auto& names = materials::material_names;
   const bool known = std::find(names.begin(), names.end(), s.material) != names.end();
-  std::optional<Scene> preset;  // the checker refuses an unknown material later
+  // The preset's values do not depend on its wall-particle count (only the count does).
+  std::optional<Scene> preset;  // none for an unknown material: the checker refuses it later
   if (known) {
     preset.emplace();
     set_preset(*preset, s.material, wall_particles(Resolution::paper));
