@@ -152,9 +152,13 @@ int main() {
   out << intro;
   for (std::string_view section : sc::sections) {
     out << "\n" << heading(section) << "\n\n";
-    if (section == "cell" || section == "tissue") {
-      out << "| key | unit | apple default | range | field (SI) | meaning |\n"
-             "|---|---|---|---|---|---|\n";
+    bool has_fields = false;
+    sc::for_each_field(defaults, [&](std::string_view table, const auto&, const auto&) {
+      has_fields = has_fields || table == section;
+    });
+    if (has_fields) {
+      out << "| key | unit | " << (section == "relaxation" ? "default" : "apple default")
+          << " | range | field (SI) | meaning |\n|---|---|---|---|---|---|\n";
       sc::for_each_field(defaults, [&](std::string_view table, const auto& f, const auto& object) {
         if (table != section) return;
         const std::string unit = f.is_bool()      ? "– (boolean)"

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -69,11 +70,11 @@ struct SceneKey {
   int exponent = 0;
 };
 
-/// One parameter of struct P. `member` is int, double or bool; bool fields have no range.
+/// One parameter of struct P. `member` is an integer, double or bool; bool fields have no range.
 template <class P>
 struct Field {
   std::string_view name;  ///< the C++ member's name (checkpoint and scene key stem)
-  std::variant<int P::*, double P::*, bool P::*> member;
+  std::variant<int P::*, std::int64_t P::*, double P::*, bool P::*> member;
   std::string_view symbol{};  ///< the paper's symbol or the ratio it is ("P_T0", "h0/dx")
   std::string_view unit{};    ///< SI unit; "" for dimensionless values
   Range range{};
@@ -91,7 +92,8 @@ struct Field {
     return std::holds_alternative<bool P::*>(member);
   }
   [[nodiscard]] constexpr bool is_integer() const noexcept {
-    return std::holds_alternative<int P::*>(member);
+    return std::holds_alternative<int P::*>(member) ||
+           std::holds_alternative<std::int64_t P::*>(member);
   }
   /// The field of `p` as a double (bool as 0 or 1).
   [[nodiscard]] double get(const P& p) const {

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Checks a Scene against every valid range (the field tables' ranges for [cell] and [tissue])
+/// Checks a Scene against every valid range (the field tables' ranges for [relaxation], [cell]
+/// and [tissue])
 /// and turns it into a materials::Material. Errors are SceneError naming the source and, for
 /// keys read from a file, their line.
 #include <algorithm>
@@ -28,12 +29,15 @@ namespace detail {
   const auto& names = materials::material_names;
   if (std::find(names.begin(), names.end(), s.material) == names.end())
     bad("material", quote(s.material), "valid materials: apple, potato, carrot, grape");
-  if (s.cell.wall_particles < 12 || s.cell.wall_particles > max_wall_particles)
-    bad("cell.wall_particles", std::to_string(s.cell.wall_particles),
-        std::string("valid range: [12, ").append(std::to_string(max_wall_particles)).append("]"));
   for_each_field(s, [&](std::string_view section, const auto& field, const auto& object) {
-    if (field.is_bool() || field.is_integer()) return;
+    if (field.is_bool()) return;
     const double si = field.get(object);
+    if (field.is_integer()) {
+      if (si < field.range.lo || si > scene_max(field))
+        bad(dotted(section, field.scene.key), std::to_string(static_cast<long long>(si)),
+            "valid range: " + scene_range(field));
+      return;
+    }
     try {
       field.check(si);
     } catch (const ParameterError& e) {
@@ -57,17 +61,6 @@ namespace detail {
   } catch (const ParameterError& e) {
     bad("case_hardening.fractions", format_list(s.case_hardening), e.what());
   }
-  if (s.relaxation.max_steps < 1 || s.relaxation.max_steps > 100000000)
-    bad("relaxation.max_steps", std::to_string(s.relaxation.max_steps), "valid range: [1, 100000000]");
-  if (s.relaxation.kinetic_damping < 0 || s.relaxation.kinetic_damping > 1000000)
-    bad("relaxation.kinetic_damping", std::to_string(s.relaxation.kinetic_damping),
-        "valid range: [0, 1000000]");
-  const double at_tol = s.relaxation.area_drift_tolerance;
-  const double ke_tol = s.relaxation.kinetic_energy_tolerance;
-  if (!(at_tol > 0.0) || !std::isfinite(at_tol))
-    bad("relaxation.area_drift_tolerance", format_double(at_tol), "valid range: (0, inf)");
-  if (!(ke_tol > 0.0) || !std::isfinite(ke_tol))
-    bad("relaxation.kinetic_energy_tolerance", format_double(ke_tol), "valid range: (0, inf)");
   if (s.output.directory.empty()) bad("output.directory", "\"\"", "must not be empty");
   const LayoutSection& l = s.layout;
   if (l.rows < 1 || l.rows > 1000) bad("layout.rows", std::to_string(l.rows), "valid range: [1, 1000]");

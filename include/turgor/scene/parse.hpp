@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <ios>
 #include <iterator>
 #include <optional>
@@ -152,9 +153,15 @@ class Reader {
   Locations where_;
 };
 
-/// Reads the [cell] and [tissue] keys of `cell` and `tissue` into `s` (SI). A value equal to
-/// the preset's in the key's unit gives the preset's SI value exactly.
-inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml::table* tissue,
+/// The TOML table of each section that has field keys (null when the file has none).
+struct SectionTables {
+  std::string_view section;
+  const toml::table* table;
+};
+
+/// Reads the field keys of `tables` into `s` ([cell] and [tissue] in SI). A value equal to the
+/// preset's in the key's unit gives the preset's SI value exactly.
+inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables> tables,
                         std::optional<Resolution> resolution) {
   const auto& names = materials::material_names;
   const bool known = std::find(names.begin(), names.end(), s.material) != names.end();
@@ -165,7 +172,9 @@ inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml
     set_preset(*preset, s.material, wall_particles(Resolution::paper));
   }
   const auto read = [&](std::string_view section, const auto& field, auto& object, const auto& preset_object) {
-    const toml::table* t = section == "cell" ? cell : tissue;
+    const toml::table* t = nullptr;
+    for (const SectionTables& st : tables)
+      if (st.section == section) t = st.table;
     const toml::node* v = t ? t->get(field.scene.key) : nullptr;
     if (!v) return;
     const std::string key = dotted(section, field.scene.key);
@@ -174,10 +183,9 @@ inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml
           using T = std::remove_reference_t<decltype(object.*member)>;
           if constexpr (std::is_same_v<T, bool>) {
             object.*member = r.boolean(*v, key);
-          } else if constexpr (std::is_same_v<T, int>) {
-            const double hi = std::min(field.range.hi, static_cast<double>(max_wall_particles));
-            const int n = static_cast<int>(r.integer(*v, key, static_cast<std::int64_t>(field.range.lo),
-                                                     static_cast<std::int64_t>(hi)));
+          } else if constexpr (std::is_integral_v<T>) {
+            const auto n = static_cast<T>(r.integer(*v, key, static_cast<std::int64_t>(field.range.lo),
+                                                    static_cast<std::int64_t>(scene_max(field))));
             if (field.name == "wall_particles" && resolution && n != wall_particles(*resolution))
               r.fail(*v, key,
                      "value " + std::to_string(n) + " contradicts resolution = \"" +
@@ -254,21 +262,10 @@ inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml
     }
     if (const toml::node* v = t.get("figures")) s.output.figures = r.boolean(*v, "output.figures");
   }
+  const toml::table* relaxation = nullptr;
   if (const toml::node* n = root.get("relaxation")) {
-    const toml::table& t = r.table(*n, "relaxation");
-    r.only_known(t, "relaxation");
-    if (const toml::node* v = t.get("max_steps"))
-      s.relaxation.max_steps = r.integer(*v, "relaxation.max_steps", 1, 100000000);
-    if (const toml::node* v = t.get("kinetic_damping"))
-      s.relaxation.kinetic_damping = r.integer(*v, "relaxation.kinetic_damping", 0, 1000000);
-    if (const toml::node* v = t.get("area_drift_tolerance")) {
-      s.relaxation.area_drift_tolerance = r.number(*v, "relaxation.area_drift_tolerance");
-      r.note("relaxation.area_drift_tolerance", *v);
-    }
-    if (const toml::node* v = t.get("kinetic_energy_tolerance")) {
-      s.relaxation.kinetic_energy_tolerance = r.number(*v, "relaxation.kinetic_energy_tolerance");
-      r.note("relaxation.kinetic_energy_tolerance", *v);
-    }
+    relaxation = &r.table(*n, "relaxation");
+    r.only_known(*relaxation, "relaxation");
   }
   if (cell) r.only_known(*cell, "cell");
   const toml::table* tissue = nullptr;
@@ -276,7 +273,7 @@ inline void read_fields(Reader& r, Scene& s, const toml::table* cell, const toml
     tissue = &r.table(*n, "tissue");
     r.only_known(*tissue, "tissue");
   }
-  detail::read_fields(r, s, cell, tissue, resolution);
+  detail::read_fields(r, s, {{"relaxation", relaxation}, {"cell", cell}, {"tissue", tissue}}, resolution);
 
   if (const toml::node* n = root.get("layout")) {
     const toml::table& t = r.table(*n, "layout");

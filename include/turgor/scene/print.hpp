@@ -25,11 +25,6 @@ namespace detail {
   if (k == "states") return format_list(s.states);
   if (k == "output.directory") return quote(s.output.directory);
   if (k == "output.figures") return s.output.figures ? "true" : "false";
-  if (k == "relaxation.max_steps") return std::to_string(s.relaxation.max_steps);
-  if (k == "relaxation.kinetic_damping") return std::to_string(s.relaxation.kinetic_damping);
-  if (k == "relaxation.area_drift_tolerance") return format_double(s.relaxation.area_drift_tolerance);
-  if (k == "relaxation.kinetic_energy_tolerance")
-    return format_double(s.relaxation.kinetic_energy_tolerance);
   if (k == "layout.kind") return quote(name(s.layout.kind));
   if (k == "layout.rows") return std::to_string(s.layout.rows);
   if (k == "layout.columns") return std::to_string(s.layout.columns);

@@ -166,16 +166,34 @@ inline constexpr std::array<Field<Scene>, 1> scene_fields{{
      .scene = {"fresh_moisture_kg_per_kg", "kg/kg"}},
 }};
 
-/// Calls `f(section, table, part)` for each field table of [cell] and [tissue], in printing
-/// order; `part(scene)` is the object the table describes (s.cell, s, s.tissue).
+/// [relaxation]: the step cap and convergence tolerances of every state.
+inline constexpr std::array<Field<RelaxationSection>, 4> relaxation_fields{{
+    {.name = "max_steps", .member = &RelaxationSection::max_steps,
+     .range = range::closed(1, 100000000), .meaning = "step cap per state",
+     .scene = {"max_steps"}},
+    {.name = "kinetic_damping", .member = &RelaxationSection::kinetic_damping,
+     .range = range::closed(0, 1000000),
+     .meaning = "steps between kinetic-damping samples in dried states, 0 = off (used by the study)",
+     .scene = {"kinetic_damping"}},
+    {.name = "area_drift_tolerance", .member = &RelaxationSection::area_drift_tolerance,
+     .range = range::positive(),
+     .meaning = "relative area drift over the window that counts as converged",
+     .scene = {"area_drift_tolerance"}},
+    {.name = "kinetic_energy_tolerance", .member = &RelaxationSection::kinetic_energy_tolerance,
+     .range = range::positive(), .meaning = "KE / (P_T0 A_hex Z0) that counts as converged",
+     .scene = {"kinetic_energy_tolerance"}},
+}};
+
+/// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],
+/// [tissue]), in printing order; `part(scene)` is the object the table describes.
 template <class F>
 void for_each_table(F&& f) {
+  f(std::string_view("relaxation"), relaxation_fields, [](auto& s) -> auto& { return s.relaxation; });
   f(std::string_view("cell"), cell_fields, [](auto& s) -> auto& { return s.cell; });
   f(std::string_view("cell"), scene_fields, [](auto& s) -> auto& { return s; });
   f(std::string_view("tissue"), tissue_fields, [](auto& s) -> auto& { return s.tissue; });
 }
-/// Calls `f(section, field, object)` for every [cell] and [tissue] key of `s`, in printing
-/// order. `S` is Scene or const Scene.
+/// Calls `f(section, field, object)` for every field key of `s`, in printing order. `S` is Scene or const Scene.
 template <class S, class F>
 void for_each_field(S& s, F&& f) {
   for_each_table([&](std::string_view section, const auto& table, auto part) {
@@ -183,7 +201,7 @@ void for_each_field(S& s, F&& f) {
   });
 }
 
-/// A key of the scene that is not a parameter field: its table ("" for the top level), name,
+/// A key of the scene that is not a field of a table: its table ("" for the top level), name,
 /// TOML type and meaning (with its valid range), for the printer's comments and docs/scene.md.
 struct KeyDoc {
   std::string_view section;
@@ -193,7 +211,7 @@ struct KeyDoc {
   std::string_view more = {};   ///< what docs/scene.md adds to it
 };
 /// Every such key, in printing order. `resolution` is read, never printed (its line is a comment).
-inline constexpr std::array<KeyDoc, 15> other_keys{{
+inline constexpr std::array<KeyDoc, 11> other_keys{{
     {"", "material", "string",
      "preset the [cell] and [tissue] values start from: apple | potato | carrot | grape"},
     {"", "method", "string", "drying method: osmotic | fixed_mass"},
@@ -203,14 +221,6 @@ inline constexpr std::array<KeyDoc, 15> other_keys{{
      "\"coarse\" | \"paper\" | \"fine\" sets [cell] wall_particles = 48 | 96 | 192"},
     {"output", "directory", "string", "output folder (created)", "Not empty"},
     {"output", "figures", "boolean", "draw the matplotlib figures"},
-    {"relaxation", "max_steps", "integer", "step cap per state, [1, 1e8]"},
-    {"relaxation", "kinetic_damping", "integer",
-     "steps between kinetic-damping samples in dried states, 0 = off, [0, 1e6]",
-     "Used by the study; `single_cell` ignores it"},
-    {"relaxation", "area_drift_tolerance", "float",
-     "relative area drift over the window that counts as converged, (0, inf)"},
-    {"relaxation", "kinetic_energy_tolerance", "float",
-     "KE / (P_T0 A_hex Z0) that counts as converged, (0, inf)"},
     {"layout", "kind", "string",
      "paper (the 23-cell tissue) | block (rows x columns) | positions (the list below)"},
     {"layout", "rows", "integer", "block only: rows, [1, 1000]", "At most 10000 cells"},
@@ -255,7 +265,8 @@ inline constexpr std::array<std::string_view, 7> sections{
 
 namespace detail {
 
-/// The most wall particles a scene accepts (the library has no upper limit).
+/// The most wall particles a scene accepts (the library has no upper limit): the bound of an
+/// integer field without one.
 inline constexpr int max_wall_particles = 100000;
 
 /// 10^e for 0 <= e <= 22: exact doubles.
@@ -292,6 +303,12 @@ template <class P>
   return from_si(si, field.scene.exponent);
 }
 
+/// The largest value of an integer field that a scene accepts.
+template <class P>
+[[nodiscard]] constexpr double scene_max(const Field<P>& field) noexcept {
+  return field.range.hi == range::inf ? max_wall_particles : field.range.hi;
+}
+
 /// The valid range of `field` as a scene accepts it, in its key's unit ("[12, 100000]").
 template <class P>
 [[nodiscard]] std::string scene_range(const Field<P>& field) {
@@ -300,7 +317,7 @@ template <class P>
     return std::string("[")
         .append(std::to_string(static_cast<long long>(field.range.lo)))
         .append(", ")
-        .append(std::to_string(max_wall_particles))
+        .append(std::to_string(static_cast<long long>(scene_max(field))))
         .append("]");
   Range r = field.range;
   r.reason = {};
