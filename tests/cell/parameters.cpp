@@ -73,12 +73,12 @@ TEST_CASE("derived numerics follow the stated formulas") {
   const turgor::DerivedNumerics d = turgor::derive_numerics(p);
   CHECK(d.segment_length == turgor::test::approx(p.hexagon_perimeter / 96));
   CHECK(d.segment_length * 1e6 == turgor::test::approx(4.760).epsilon(1e-3));
-  CHECK(d.fluid_mass == turgor::test::approx(2.42e-12).epsilon(5e-3));  // trial-cell.md §1
+  CHECK(d.fluid_mass == turgor::test::approx(2.42e-12).epsilon(5e-3));  // the apple trial cell
   CHECK(d.wall_mass == turgor::test::approx(1.0e-12).epsilon(2e-2));
   CHECK(d.smoothing_length == turgor::test::approx(1.3 * d.spacing));
   CHECK(d.bending_stiffness == turgor::test::approx(2e-9).epsilon(0.05));  // trial: 2e-9 N m
   CHECK(d.contact_strength == turgor::test::approx(2.4e-10).epsilon(0.05));  // trial: 2.4e-10 N m
-  // k_wc = 10 k_w(lambda0) = 3.2e4 N/m at the paper's resolution (trial-cell.md §2)
+  // k_wc = 10 k_w(lambda0) = 3.2e4 N/m at the paper's resolution (the apple trial cell)
   CHECK(d.contraction_stiffness == turgor::test::approx(3.2e4).epsilon(0.05));
 }
 

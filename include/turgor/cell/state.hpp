@@ -8,7 +8,7 @@
 
 namespace turgor {
 
-/// What a state imposes (DESIGN.md "Drying"). Set by a drying method (cell/drying.hpp).
+/// What a drying state imposes on a cell. Set by a drying method (cell/drying.hpp).
 struct CellState {
   double x_over_x0 = 1.0;          ///< normalised moisture content X/X0 in (0, 1]
   double turgor = 0.0;             ///< P_T of A.13 [Pa]
