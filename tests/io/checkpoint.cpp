@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "../support/scratch_dir.hpp"
@@ -121,11 +122,11 @@ TEST_CASE("a missing, truncated, foreign or mismatched checkpoint is refused wit
                          turgor::IoError);
   }
   {
-    std::string v2 = bytes;
-    v2[8] = 2;  // the format version follows the 8-byte magic
-    const auto f = dir.path / "v2.ckpt";
-    write_all(f, v2);
-    CHECK_THROWS_WITH_AS((void)turgor::io::load_checkpoint<turgor::Cell>(f), doctest::Contains("format version 2"),
+    std::string v3 = bytes;
+    v3[8] = 3;  // the format version follows the 8-byte magic
+    const auto f = dir.path / "v3.ckpt";
+    write_all(f, v3);
+    CHECK_THROWS_WITH_AS((void)turgor::io::load_checkpoint<turgor::Cell>(f), doctest::Contains("format version 3"),
                          turgor::IoError);
   }
   // A cell file is not a tissue, and a file of other policies is not this type.
@@ -134,4 +135,97 @@ TEST_CASE("a missing, truncated, foreign or mismatched checkpoint is refused wit
   using NoBendingCell = turgor::BasicCell<NoBendingPolicies>;
   CHECK_THROWS_WITH_AS((void)turgor::io::load_checkpoint<NoBendingCell>(good), doctest::Contains("policies"),
                        turgor::IoError);
+}
+
+namespace {
+
+/// The message of the IoError that loading `file` as a Cell throws ("" if it loads).
+std::string refusal(const std::filesystem::path& file) {
+  try {
+    (void)turgor::io::load_checkpoint<turgor::Cell>(file);
+  } catch (const turgor::IoError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("a checkpoint with flipped bytes is refused by name: the checksum covers the payload") {
+  const turgor::test::ScratchDir dir("checkpoint_corrupt");
+  turgor::Cell cell(turgor::materials::apple(24));
+  step(cell, 50);
+  const auto good = dir.path / "apple_fresh.ckpt";
+  turgor::io::save_checkpoint(good, cell);
+  const std::string bytes = read_all(good);
+  // 16 bytes in the middle (particle data, as in the issue's report), one byte near the end,
+  // and one bit of the metadata: each is refused, none is read as a state.
+  for (const auto& [at, n, mask] : {std::tuple{bytes.size() / 2, std::size_t{16}, 0xFF},
+                                    std::tuple{bytes.size() - 3, std::size_t{1}, 0x01},
+                                    std::tuple{std::size_t{60}, std::size_t{1}, 0x10}}) {
+    CAPTURE(at);
+    std::string bad = bytes;
+    for (std::size_t i = 0; i < n; ++i) bad[at + i] = static_cast<char>(bad[at + i] ^ mask);
+    const auto f = dir.path / "apple_case_hardened_0.30.ckpt";
+    write_all(f, bad);
+    const std::string msg = refusal(f);
+    CHECK(msg.find("apple_case_hardened_0.30.ckpt") != std::string::npos);
+    CHECK(msg.find("corrupt") != std::string::npos);
+    CHECK(msg.find("checksum") != std::string::npos);
+  }
+}
+
+TEST_CASE("a truncated checkpoint is refused by name, at every length") {
+  const turgor::test::ScratchDir dir("checkpoint_truncated");
+  turgor::Cell cell(turgor::materials::apple(24));
+  const auto good = dir.path / "cell.ckpt";
+  turgor::io::save_checkpoint(good, cell);
+  const std::string bytes = read_all(good);
+  for (std::size_t cut : {std::size_t{0}, std::size_t{7}, std::size_t{12}, std::size_t{30}, std::size_t{50},
+                          bytes.size() / 3, bytes.size() / 2, bytes.size() - 1}) {
+    CAPTURE(cut);
+    const auto f = dir.path / "apple_uniform_0.60.ckpt";
+    write_all(f, bytes.substr(0, cut));
+    const std::string msg = refusal(f);
+    CHECK(msg.find("apple_uniform_0.60.ckpt") != std::string::npos);
+    CHECK(msg.find("truncated") != std::string::npos);
+  }
+}
+
+TEST_CASE("a checkpoint of another turgor version, or of format 1, is refused naming both versions") {
+  const turgor::test::ScratchDir dir("checkpoint_version");
+  turgor::Cell cell(turgor::materials::apple(24));
+  const auto good = dir.path / "cell.ckpt";
+  turgor::io::save_checkpoint(good, cell);
+  const std::string bytes = read_all(good);
+  const std::string ours(turgor::io::checkpoint_turgor_version);
+  {
+    std::string other = bytes;
+    const std::size_t at = other.find(ours);
+    REQUIRE(at == 8 + 4 + 4 + 8);  // magic, format, byte order, length
+    other.replace(at, ours.size(), std::string(ours.size(), '9'));  // same length: "99999"
+    const auto f = dir.path / "other.ckpt";
+    write_all(f, other);
+    const std::string msg = refusal(f);
+    CHECK(msg.find("other.ckpt") != std::string::npos);
+    CHECK(msg.find("turgor " + std::string(ours.size(), '9')) != std::string::npos);
+    CHECK(msg.find("turgor " + ours) != std::string::npos);
+  }
+  {
+    std::string v1 = bytes;
+    v1[8] = 1;  // a file of turgor 0.1: format 1, no version, no checksum
+    const auto f = dir.path / "old.ckpt";
+    write_all(f, v1);
+    const std::string msg = refusal(f);
+    CHECK(msg.find("old.ckpt") != std::string::npos);
+    CHECK(msg.find("turgor 0.1") != std::string::npos);
+    CHECK(msg.find("turgor " + ours) != std::string::npos);
+  }
+}
+
+TEST_CASE("the checksum is FNV-1a 64") {
+  // The published test vectors of FNV-1a 64.
+  CHECK(turgor::io::detail::fnv1a64("") == 0xcbf29ce484222325ull);
+  CHECK(turgor::io::detail::fnv1a64("a") == 0xaf63dc4c8601ec8cull);
+  CHECK(turgor::io::detail::fnv1a64("foobar") == 0x85944171f73967e8ull);
 }

@@ -4,11 +4,20 @@
 ///
 /// Layout (all integers little-endian as written by this host; the header records the byte
 /// order and a reader on another order refuses the file):
-///   magic "TURGORCK" | u32 format version | u32 byte-order mark 0x01020304 | kind ("cell" or
-///   "tissue") | policy tag | metadata (string pairs) | named fields
-/// Every field is stored with its name and a type code, and the reader checks both, so a file
-/// from another format version, a truncated file or a file of the wrong kind gives an IoError
-/// that names the file, the field and what was found - never a silently wrong state.
+///   magic "TURGORCK" | u32 format version (2) | u32 byte-order mark 0x01020304 |
+///   turgor version (text, e.g. "0.2.0") | u64 payload size | u64 FNV-1a 64 of the payload |
+///   payload = kind ("cell" or "tissue") | policy tag | metadata (string pairs) | named fields
+/// The reader checks, in this order, and refuses the file with an IoError that names it:
+///  - the magic, the format version and the byte order (format 1, written by turgor 0.1,
+///    carried no version and no checksum: it is refused as such, never read);
+///  - the turgor version: a checkpoint is read only by the version that wrote it, and the
+///    error names both versions;
+///  - the payload size against the file's size (a truncated or extended file), and the
+///    checksum against the payload (a flipped byte anywhere in the payload);
+///  - every field's name and type code, and every length against the bytes left, so a file
+///    of the wrong kind or policies is refused naming the field and what was found.
+/// A checkpoint that passes all of these is the bytes that were written: a loaded object is
+/// never a silently wrong state.
 ///
 /// What is stored: every primary parameter, the drying state, the fresh reference, every
 /// particle field (positions, velocities, accelerations, densities and their rates, masses and
@@ -26,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <iterator>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -35,13 +45,18 @@
 #include <typeinfo>
 #include <vector>
 
+#include "turgor/config.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/io/atomic_file.hpp"
 
 namespace turgor::io {
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+/// Format 2 added the turgor version, the payload size and the checksum (format 1: turgor 0.1).
+inline constexpr std::uint32_t checkpoint_format_version = 2;
+
+/// The turgor version a checkpoint of this build records and accepts.
+inline constexpr std::string_view checkpoint_turgor_version = TURGOR_VERSION_STRING;
 
 /// Free-form key/value pairs stored with a checkpoint (what a program needs to resume).
 using CheckpointMetadata = std::map<std::string, std::string>;
@@ -65,6 +80,20 @@ enum class FieldType : std::uint8_t { f64 = 1, i64 = 2, boolean = 3, text = 4, f
   }
   return "unknown";
 }
+
+/// FNV-1a, 64 bit, over `bytes`: the payload checksum. Not cryptographic; it finds flipped,
+/// zeroed or shifted bytes, which is what a damaged file has.
+[[nodiscard]] constexpr std::uint64_t fnv1a64(std::string_view bytes) noexcept {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : bytes) {
+    h ^= static_cast<std::uint8_t>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+/// Longest turgor version text a header may hold: a longer one is a damaged header.
+inline constexpr std::uint64_t max_version_length = 64;
 
 template <class T>
 constexpr FieldType field_type_of() {
@@ -99,10 +128,9 @@ class CheckpointWriter {
     raw(static_cast<std::uint8_t>(detail::field_type_of<T>()));
     payload(value);
   }
+  /// The start of the payload: kind, policy tag and metadata. The file header (magic,
+  /// versions, size, checksum) is written around the payload by save_checkpoint.
   void header(std::string_view kind, std::string_view policies, const CheckpointMetadata& meta) {
-    out_.write(detail::checkpoint_magic.data(), detail::checkpoint_magic.size());
-    raw(checkpoint_format_version);
-    raw(detail::byte_order_mark);
     write_text(kind);
     write_text(policies);
     raw(static_cast<std::uint64_t>(meta.size()));
@@ -168,17 +196,9 @@ class CheckpointReader {
     payload(name, value);
   }
 
-  /// Reads the header; returns the metadata. Throws unless kind and policies match.
+  /// Reads the start of the payload; returns the metadata. Throws unless kind and policies
+  /// match. (load_checkpoint has checked the file header, the size and the checksum.)
   CheckpointMetadata header(std::string_view kind, std::string_view policies) {
-    std::array<char, 8> magic{};
-    bytes("magic", magic.data(), magic.size());
-    if (magic != detail::checkpoint_magic) fail("not a turgor checkpoint (bad magic)");
-    const auto version = raw<std::uint32_t>("format version");
-    if (version != checkpoint_format_version)
-      fail("format version " + std::to_string(version) + ", this build reads version " +
-           std::to_string(checkpoint_format_version));
-    if (raw<std::uint32_t>("byte order") != detail::byte_order_mark)
-      fail("written on a machine of another byte order");
     const std::string k = read_text("kind");
     if (k != kind) fail("holds a " + k + ", expected a " + std::string(kind));
     const std::string p = read_text("policies");
@@ -260,28 +280,117 @@ class CheckpointReader {
   std::uint64_t left_;
 };
 
+namespace detail {
+
+template <class T>
+void put(std::string& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+/// Reads a T at `at` of `bytes`, advancing `at`; false when fewer than sizeof(T) bytes are left.
+template <class T>
+[[nodiscard]] bool get(std::string_view bytes, std::size_t& at, T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (bytes.size() - at < sizeof v) return false;
+  std::memcpy(&v, bytes.data() + at, sizeof v);
+  at += sizeof v;
+  return true;
+}
+
+[[noreturn]] inline void refuse(const std::filesystem::path& path, const std::string& what) {
+  throw IoError("turgor: checkpoint '" + path.string() + "': " + what);
+}
+
+/// Checks the file header of `bytes` (the whole file) and returns the payload: the bytes the
+/// checksum covers. Throws IoError naming the file for every mismatch (file comment).
+[[nodiscard]] inline std::string_view checked_payload(const std::filesystem::path& path, std::string_view bytes) {
+  std::size_t at = 0;
+  std::array<char, 8> magic{};
+  if (bytes.size() < magic.size()) refuse(path, "truncated while reading the magic (" + std::to_string(bytes.size()) + " bytes)");
+  std::memcpy(magic.data(), bytes.data(), magic.size());
+  at = magic.size();
+  if (magic != checkpoint_magic) refuse(path, "not a turgor checkpoint (bad magic)");
+  std::uint32_t format = 0;
+  if (!get(bytes, at, format)) refuse(path, "truncated while reading the format version");
+  const std::string this_build =
+      "this is turgor " + std::string(checkpoint_turgor_version) + " (checkpoint format " +
+      std::to_string(checkpoint_format_version) + ")";
+  if (format == 1)
+    refuse(path, "written by turgor 0.1 (checkpoint format 1, which has no version and no checksum); " +
+                     this_build + ", which does not read it: recompute the state");
+  if (format != checkpoint_format_version)
+    refuse(path, "format version " + std::to_string(format) + ", " + this_build + ", which reads version " +
+                     std::to_string(checkpoint_format_version));
+  std::uint32_t mark = 0;
+  if (!get(bytes, at, mark)) refuse(path, "truncated while reading the byte order");
+  if (mark != byte_order_mark) refuse(path, "written on a machine of another byte order");
+  std::uint64_t n = 0;
+  if (!get(bytes, at, n)) refuse(path, "truncated while reading the turgor version");
+  if (n > max_version_length || n > bytes.size() - at)
+    refuse(path, "damaged header: a turgor version of " + std::to_string(n) + " bytes");
+  const std::string_view version = bytes.substr(at, static_cast<std::size_t>(n));
+  at += static_cast<std::size_t>(n);
+  if (version != checkpoint_turgor_version)
+    refuse(path, "written by turgor " + std::string(version) + ", " + this_build +
+                     ": a checkpoint is read only by the version that wrote it; recompute the state");
+  std::uint64_t size = 0, checksum = 0;
+  if (!get(bytes, at, size)) refuse(path, "truncated while reading the payload size");
+  if (!get(bytes, at, checksum)) refuse(path, "truncated while reading the checksum");
+  const std::uint64_t left = bytes.size() - at;
+  if (size > left)
+    refuse(path, "truncated: the header announces " + std::to_string(size) + " payload bytes, the file holds " +
+                     std::to_string(left));
+  if (size < left) refuse(path, std::to_string(left - size) + " unexpected bytes after the payload");
+  const std::string_view payload = bytes.substr(at);
+  const std::uint64_t found = fnv1a64(payload);
+  if (found != checksum) {
+    std::ostringstream msg;
+    msg << std::hex << "corrupt: the payload's checksum is 0x" << found << ", the file records 0x" << checksum
+        << " (FNV-1a 64 over " << std::dec << size << " bytes)";
+    refuse(path, msg.str());
+  }
+  return payload;
+}
+
+}  // namespace detail
+
 /// Saves `object` (a BasicCell or BasicTissue: anything with `checkpoint_kind()` and
-/// `visit_checkpoint(archive)`) to `path`, atomically (io/atomic_file.hpp).
+/// `visit_checkpoint(archive)`) to `path`, atomically (io/atomic_file.hpp), with this build's
+/// turgor version and the payload's checksum (file comment).
 template <class T>
 void save_checkpoint(const std::filesystem::path& path, const T& object, const CheckpointMetadata& meta = {}) {
+  std::ostringstream body(std::ios::binary);
+  CheckpointWriter w(body);
+  w.header(T::checkpoint_kind(), detail::policy_tag<typename T::policies>(), meta);
+  // The writer only reads: visit_checkpoint is shared with loading, hence non-const.
+  const_cast<T&>(object).visit_checkpoint(w);
+  const std::string payload = std::move(body).str();
+  std::string head(detail::checkpoint_magic.data(), detail::checkpoint_magic.size());
+  detail::put(head, checkpoint_format_version);
+  detail::put(head, detail::byte_order_mark);
+  detail::put(head, static_cast<std::uint64_t>(checkpoint_turgor_version.size()));
+  head.append(checkpoint_turgor_version);
+  detail::put(head, static_cast<std::uint64_t>(payload.size()));
+  detail::put(head, detail::fnv1a64(payload));
   write_atomically(path, [&](std::ostream& out) {
-    CheckpointWriter w(out);
-    w.header(T::checkpoint_kind(), detail::policy_tag<typename T::policies>(), meta);
-    // The writer only reads: visit_checkpoint is shared with loading, hence non-const.
-    const_cast<T&>(object).visit_checkpoint(w);
+    out.write(head.data(), static_cast<std::streamsize>(head.size()));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
   });
 }
 
-/// Loads a T saved by save_checkpoint. Throws IoError when the file is missing, unreadable,
-/// truncated, of another kind, policy set or format version; `meta` receives the metadata.
+/// Loads a T saved by save_checkpoint. Throws IoError naming the file when it is missing or
+/// unreadable, of another format or turgor version (naming both), truncated, corrupt (checksum),
+/// of another kind or policy set; `meta` receives the metadata.
 template <class T>
 [[nodiscard]] T load_checkpoint(const std::filesystem::path& path, CheckpointMetadata* meta = nullptr) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("turgor: cannot open checkpoint '" + path.string() + "'");
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw IoError("turgor: cannot read the size of checkpoint '" + path.string() + "': " + ec.message());
-  CheckpointReader r(in, path.string(), size);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw IoError("turgor: read error in checkpoint '" + path.string() + "'");
+  const std::string_view payload = detail::checked_payload(path, bytes);
+  std::istringstream body(std::string(payload), std::ios::binary);
+  CheckpointReader r(body, path.string(), payload.size());
   CheckpointMetadata m = r.header(T::checkpoint_kind(), detail::policy_tag<typename T::policies>());
   T object = T::from_checkpoint(r);
   r.finish();
