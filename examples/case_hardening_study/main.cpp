@@ -24,6 +24,7 @@
 
 #include <turgor/io/checkpoint.hpp>
 #include <turgor/materials/materials.hpp>
+#include <turgor/protocol/checkpoints.hpp>
 #include <turgor/scene/scene.hpp>
 #include <turgor/turgor.hpp>
 
@@ -155,7 +156,9 @@ void append_rows(std::vector<CellRow>& rows, const turgor::Tissue& t, const std:
   }
 }
 
-void write_study(const std::vector<CellRow>& rows, const fs::path& path) {
+/// Writes DIR/study.csv: the complete table of a finished run always, a partial one (`complete`
+/// false) only when it does not hold fewer rows than the file there (CsvTable::write_unless_shorter).
+bool write_study(const std::vector<CellRow>& rows, const fs::path& path, bool complete) {
   turgor::io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_cell",
                               "cell_id", "layer", "area_um2", "perimeter_um", "feret_um",
                               "roundness", "elongation", "compactness", "turgor_kpa", "solidity",
@@ -169,12 +172,14 @@ void write_study(const std::vector<CellRow>& rows, const fs::path& path) {
                    r.converged, r.steps, r.density_error, r.fluid_fill, r.escaped,
                    r.centroid.x() * 1e6, r.centroid.y() * 1e6});
   }
+  if (!complete) return table.write_unless_shorter(path);
   table.write(path);
+  return true;
 }
 
 /// Per material x condition x state, for all cells and per layer: the mean of each cell's ratio
 /// to its own fresh state (solidity: the mean itself).
-void write_summary(const std::vector<CellRow>& rows, const fs::path& path) {
+bool write_summary(const std::vector<CellRow>& rows, const fs::path& path, bool complete) {
   turgor::io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_mean",
                               "layer", "A_A0", "D_D0", "P_P0", "R_R0", "EL_EL0", "C_C0", "solidity"});
   std::map<std::tuple<std::string, std::string, int>, const CellRow*> fresh;
@@ -219,7 +224,9 @@ void write_summary(const std::vector<CellRow>& rows, const fs::path& path) {
                      rr * k, el * k, c * k, sol * k});
     }
   }
+  if (!complete) return table.write_unless_shorter(path);
   table.write(path);
+  return true;
 }
 
 /// What a checkpoint must agree on with the run that resumes from it.
@@ -278,14 +285,13 @@ int run(const Options& opt, const Method& method) {
   turgor_examples::SignalStop signal_stop("case_hardening_study");
   std::stop_source& stop = signal_stop.source();
 
-  const turgor::io::CheckpointMetadata expected = fingerprint(opt);
+  const turgor::protocol::CheckpointStore store(opt.out / "checkpoints", fingerprint(opt), opt.resume);
   // A finished state: relaxed now, or loaded from its checkpoint under --resume.
   struct Finished {
     std::size_t steps = 0;
     bool converged = false;
     bool interrupted = false;
   };
-  const auto checkpoint_of = [&](const std::string& key) { return opt.out / "checkpoints" / (key + ".ckpt"); };
 
   std::vector<CellRow> rows;
   bool all_converged = true, interrupted = false;
@@ -312,21 +318,12 @@ int run(const Options& opt, const Method& method) {
     };
     // Relaxes t (or, resuming, loads the state saved under `key`) and checkpoints the result.
     const auto settle = [&](turgor::Tissue& t, const std::string& key, const std::string& what) {
-      const fs::path ck = checkpoint_of(key);
       const bool is_fresh = key.ends_with("_fresh");
-      if (opt.resume && fs::exists(ck)) {
-        turgor::io::CheckpointMetadata meta;
-        t = turgor::io::load_checkpoint<turgor::Tissue>(ck, &meta);
-        for (const auto& [k, v] : expected) {
-          if (meta[k] != v)
-            throw turgor::IoError("--resume: checkpoint '" + ck.string() + "' was written with " + k +
-                                  " = '" + meta[k] + "', this run has '" + v +
-                                  "'; use the same options or another --out");
-        }
+      if (const auto loaded = store.load(key, what, t)) {
         ++done_states;
         ++(is_fresh ? fresh_done : dried_done);
-        std::fprintf(stderr, "    %s: resumed from %s\n", what.c_str(), ck.c_str());
-        return Finished{std::stoul(meta.at("steps")), meta.at("converged") == "true", false};
+        std::fprintf(stderr, "    %s: resumed from %s\n", what.c_str(), store.path(key).c_str());
+        return Finished{loaded->steps, loaded->converged, false};
       }
       current = what;
       progress(what);
@@ -340,10 +337,7 @@ int run(const Options& opt, const Method& method) {
         std::fprintf(stderr, "    %s: %s\n", what.c_str(), e.what());
         f = {e.steps(), false, false};
       }
-      turgor::io::CheckpointMetadata meta = expected;
-      meta["steps"] = std::to_string(f.steps);
-      meta["converged"] = f.converged ? "true" : "false";
-      turgor::io::save_checkpoint(ck, t, meta);
+      store.save(key, t, {f.steps, f.converged});
       ++done_states;
       ++(is_fresh ? fresh_done : dried_done);
       ++(is_fresh ? fresh_run_n : dried_run_n);
@@ -394,8 +388,9 @@ int run(const Options& opt, const Method& method) {
         append_rows(rows, t, name, condition, x, xs, f.steps, f.converged);
         write_snapshot(t, xs, opt.out / "snapshots" / (stem + "_" + tag(x) + ".vtp"), xyz, x);
         series.emplace_back(x, stem + "_" + tag(x) + ".vtp");
-        write_study(rows, opt.out / "study.csv");  // finished states are kept as they come
-        write_summary(rows, opt.out / "summary.csv");
+        // Finished states are kept as they come, never replacing a longer table.
+        (void)write_study(rows, opt.out / "study.csv", false);
+        (void)write_summary(rows, opt.out / "summary.csv", false);
       }
       turgor::io::write_pvd(opt.out / "snapshots" / (stem + ".pvd"), series);
       turgor::io::write_atomically(opt.out / "snapshots" / (stem + ".xyz"),
@@ -403,8 +398,13 @@ int run(const Options& opt, const Method& method) {
       if (interrupted) break;
     }
   }
-  write_study(rows, opt.out / "study.csv");
-  write_summary(rows, opt.out / "summary.csv");
+  // An interrupted run's tables are partial: they never replace longer ones (a --resume
+  // stopped before it passed the previous run's rows leaves that run's tables as they were).
+  const bool study_written = write_study(rows, opt.out / "study.csv", !interrupted);
+  const bool summary_written = write_summary(rows, opt.out / "summary.csv", !interrupted);
+  if (!study_written || !summary_written)
+    std::fprintf(stderr, "case_hardening_study: kept the longer study.csv and summary.csv already in %s\n",
+                 opt.out.c_str());
   const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
   if (interrupted) {
     std::fprintf(stderr,

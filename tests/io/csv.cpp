@@ -208,3 +208,30 @@ TEST_CASE("write goes through a file and back") {
   CHECK_THROWS_AS(t.write(missing), turgor::IoError);
   CHECK_FALSE(fs::exists(missing.parent_path()));
 }
+
+TEST_CASE("csv_records counts data records, not line ends inside quotes") {
+  CHECK(turgor::io::csv_records("") == 0);
+  CHECK(turgor::io::csv_records("a,b\n") == 0);
+  CHECK(turgor::io::csv_records("a,b\n1,2\n3,4\n") == 2);
+  CHECK(turgor::io::csv_records("a,b\n1,2\n3,4") == 2);  // no final line end
+  CHECK(turgor::io::csv_records("a,b\n1,\"two\nlines\"\n3,4\n") == 2);
+}
+
+TEST_CASE("write_unless_shorter never replaces a table by one with fewer rows") {
+  ScratchDir dir("csv_shorter");
+  const fs::path p = dir.path / "study.csv";
+  CsvTable three({"x"});
+  for (int i = 0; i < 3; ++i) three.add_row({i});
+  CHECK(three.write_unless_shorter(p));  // no file yet
+  CsvTable two({"x"});
+  for (int i = 0; i < 2; ++i) two.add_row({i});
+  CHECK_FALSE(two.write_unless_shorter(p));
+  CHECK(turgor::io::csv_file_rows(p) == 3);
+  CsvTable other({"x"});
+  for (int i = 0; i < 3; ++i) other.add_row({10 + i});
+  CHECK(other.write_unless_shorter(p));  // as many rows: the newer table
+  std::ifstream in(p, std::ios::binary);
+  CHECK(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()} == other.to_string());
+  two.write(p);  // write() is the complete table: always
+  CHECK(turgor::io::csv_file_rows(p) == 2);
+}

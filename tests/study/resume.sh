@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The study interrupted by SIGINT keeps every finished state, leaves no half-written or empty
 # file, exits 130, and --resume finishes it with the same study.csv and summary.csv as an
-# uninterrupted run, loading (not recomputing) each finished state.
+# uninterrupted run, loading (not recomputing) each finished state. Then a damaged checkpoint
+# (16 flipped bytes, or cut short) is refused naming the file and the state, the failed
+# --resume leaves study.csv and summary.csv byte-identical, and following the advice (delete
+# that file, --resume) recomputes just that state with the same result.
 # usage: resume.sh STUDY_EXE WORK_DIR
 # A tiny step cap keeps it cheap: states end unconverged (exit 2), which is fine here - the
 # check is that both paths give the same bytes.
@@ -65,4 +68,48 @@ rc=$?
 set -e
 [ "$rc" -eq 1 ] || fail "a resume with another method exited $rc, expected 1"
 grep -q "method" "$work/mismatch.log" || fail "the refusal does not name the option"
-echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical)"
+
+# A damaged checkpoint: refused by name, the finished tables untouched, the advice works.
+ck="$work/cut/checkpoints"
+cp "$work/cut/study.csv" "$work/study.before"
+cp "$work/cut/summary.csv" "$work/summary.before"
+damage() {  # damage FILE flip|cut
+  local f=$1 size
+  size=$(stat -c %s "$f")
+  if [ "$2" = flip ]; then
+    /usr/bin/python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); m=len(b)//2
+for i in range(m, m+16): b[i] ^= 0xFF
+open(p,'wb').write(b)" "$f"
+  else
+    truncate -s $((size / 2)) "$f"
+  fi
+}
+for how in flip cut; do
+  # the last state (flip): a table written as the run goes would lose its 23 rows; the first
+  # dried state (cut): it would lose the fresh rows of the second condition too
+  if [ "$how" = flip ]; then state=case_hardened_0.30; name="apple case_hardened X/X0 = 0.30"
+  else state=uniform_0.30; name="apple uniform X/X0 = 0.30"; fi
+  f="$ck/apple_$state.ckpt"
+  damage "$f" "$how"
+  set +e
+  "$exe" "${args[@]}" --out "$work/cut" --resume 2> "$work/damaged_$how.log"
+  rc=$?
+  set -e
+  [ "$rc" -eq 1 ] || fail "a resume from a damaged ($how) checkpoint exited $rc, expected 1; log: $(tail -n 3 "$work/damaged_$how.log")"
+  grep -q "apple_$state.ckpt" "$work/damaged_$how.log" || fail "the refusal ($how) does not name the file"
+  grep -qF "$name" "$work/damaged_$how.log" || fail "the refusal ($how) does not name the state '$name'"
+  grep -q "delete" "$work/damaged_$how.log" || fail "the refusal ($how) does not say how to recompute the state"
+  if [ "$how" = flip ]; then grep -q "corrupt" "$work/damaged_$how.log" || fail "the refusal does not say corrupt"
+  else grep -q "truncated" "$work/damaged_$how.log" || fail "the refusal does not say truncated"; fi
+  cmp "$work/study.before" "$work/cut/study.csv" || fail "a failed resume ($how) changed study.csv"
+  cmp "$work/summary.before" "$work/cut/summary.csv" || fail "a failed resume ($how) changed summary.csv"
+  rm "$f"  # the advice: delete that file and --resume
+  set +e
+  "$exe" "${args[@]}" --out "$work/cut" --resume 2> "$work/recomputed_$how.log"
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "the resume after deleting the damaged ($how) checkpoint exited $rc, expected 2"
+  cmp "$work/whole/study.csv" "$work/cut/study.csv" || fail "recomputing $state changed study.csv"
+  cmp "$work/whole/summary.csv" "$work/cut/summary.csv" || fail "recomputing $state changed summary.csv"
+done
+echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -197,10 +199,52 @@ class CsvTable {
     write_atomically(path, [this](std::ostream& os) { write(os); });
   }
 
+  /// Writes the table to `path` as write() does, unless the file there already holds more
+  /// data rows (csv_file_rows); returns whether it wrote. For the tables a run writes as it
+  /// goes: a run that fails or is interrupted part way, a --resume among them, then never
+  /// replaces a longer table with a shorter one. The run's complete table is written with
+  /// write().
+  bool write_unless_shorter(const std::filesystem::path& path) const;
+
  private:
   std::vector<std::string> header_;
   std::string text_;
   std::size_t rows_ = 0;
 };
+
+/// Data records of CSV text (the header line not counted). A line end inside double quotes
+/// (RFC 4180) does not end a record; a last record without a line end counts.
+[[nodiscard]] inline std::size_t csv_records(std::string_view text) noexcept {
+  std::size_t lines = 0;
+  bool quoted = false, open_line = false;
+  for (const char c : text) {
+    if (c == '"') quoted = !quoted;
+    if (c == '\n' && !quoted) {
+      ++lines;
+      open_line = false;
+    } else {
+      open_line = true;
+    }
+  }
+  if (open_line) ++lines;
+  return lines > 0 ? lines - 1 : 0;
+}
+
+/// Data rows of the CSV file at `path`; 0 when there is none. Throws IoError when it exists
+/// and cannot be read.
+[[nodiscard]] inline std::size_t csv_file_rows(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("turgor: cannot read '" + path.string() + "'");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return csv_records(text);
+}
+
+inline bool CsvTable::write_unless_shorter(const std::filesystem::path& path) const {
+  if (csv_file_rows(path) > rows_) return false;
+  write(path);
+  return true;
+}
 
 }  // namespace turgor::io
