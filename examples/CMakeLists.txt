@@ -46,3 +46,17 @@ endif()
 turgor_add_script_test(study_interrupt_resume tests/study/resume.sh case_hardening_study)
 # speed_accuracy end to end at a tiny resolution (tests/speed_accuracy/smoke.sh).
 turgor_add_script_test(speed_accuracy_smoke tests/speed_accuracy/smoke.sh speed_accuracy)
+
+# Real readers accept the files the programs write (tests/io/readers.sh,
+# scripts/check_outputs.py): the .xyz with ASE (python3-ase, scripts/install-deps.sh), the
+# .vtp/.pvd with VTK's XML reader (python3-vtk9: heavy, not installed by install-deps.sh). Each
+# is skipped, saying why, when its Python module is missing.
+if(TURGOR_BUILD_TESTS)
+  foreach(reader IN ITEMS ase vtk)
+    add_test(NAME outputs_read_by_${reader}
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/io/readers.sh $<TARGET_FILE:case_hardening_study>
+        $<TARGET_FILE:single_cell> ${CMAKE_CURRENT_BINARY_DIR}/outputs_${reader}_scratch ${reader})
+    set_tests_properties(outputs_read_by_${reader} PROPERTIES LABELS "physics" TIMEOUT 300
+      SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  endforeach()
+endif()

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include <turgor/io/checkpoint.hpp>
+#include <turgor/io/xyz.hpp>
 #include <turgor/materials/materials.hpp>
 #include <turgor/protocol/checkpoints.hpp>
 #include <turgor/scene/scene.hpp>
@@ -89,47 +90,35 @@ std::string tag(double x) {
   return buf;
 }
 
-/// Writes the tissue as one .vtp (cell id, layer, X/X0, kind per particle; wall outlines as
-/// polylines) and appends a frame to an extended-XYZ stream.
+/// Writes the tissue as one .vtp (io::tissue_poly_data: cell id, layer, X/X0, kind, pressure
+/// per particle; wall outlines as polylines) and appends a frame to an extended-XYZ series.
 void write_snapshot(const turgor::Tissue& t, const std::vector<double>& xs, const fs::path& vtp,
-                    std::ostringstream& xyz, double boundary_x) {
-  turgor::io::PolyData pd;
-  std::vector<std::int32_t> kind, cell_id, layer;
-  std::vector<double> moisture, pressure;
-  std::size_t total = 0;
-  for (const auto& c : t.cells()) total += c.fluid().size() + c.wall().size();
-  xyz << total << "\n"
-      << "Properties=species:S:1:pos:R:2:cell_id:I:1:layer:I:1:x_over_x0:R:1:pressure_kPa:R:1 "
-      << "boundary_x_over_x0=" << boundary_x << " units=um\n";
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const auto& c = t.cell(i);
-    const int lay = t.layout().layer[i];
-    const auto add = [&](const turgor::Vec2& x, int k, double p) {
-      pd.points.push_back(x);
-      kind.push_back(k);
-      cell_id.push_back(static_cast<std::int32_t>(i));
-      layer.push_back(lay);
-      moisture.push_back(xs[i]);
-      pressure.push_back(p);
-      xyz << (k == 0 ? "F" : "W") << " " << x.x() * 1e6 << " " << x.y() * 1e6 << " " << i << " "
-          << lay << " " << xs[i] << " " << p * 1e-3 << "\n";
-    };
-    for (std::size_t k = 0; k < c.fluid().size(); ++k) add(c.fluid().position[k], 0, c.fluid().pressure[k]);
-    std::vector<std::int32_t> outline;
-    for (std::size_t k = 0; k < c.wall().size(); ++k) {
-      outline.push_back(static_cast<std::int32_t>(pd.points.size()));
-      add(c.wall().position[k], 1, 0.0);
-    }
-    outline.push_back(outline.front());
-    pd.polylines.push_back(outline);
-  }
-  pd.point_ints.emplace_back("kind", kind);  // 0 fluid, 1 wall
-  pd.point_ints.emplace_back("cell_id", cell_id);
-  pd.point_ints.emplace_back("layer", layer);
-  pd.point_scalars.emplace_back("x_over_x0", moisture);
-  pd.point_scalars.emplace_back("pressure_Pa", pressure);
-  pd.field_data.emplace_back("x_over_x0_boundary", std::vector<double>{boundary_x});
+                    turgor::io::XyzSeries& xyz, double boundary_x) {
+  const turgor::io::PolyData pd = turgor::io::tissue_poly_data(t, xs, boundary_x);
   turgor::io::write_vtp(vtp, pd);
+  const auto array = [](const auto& arrays, std::string_view name) -> const auto& {
+    for (const auto& [n, v] : arrays)
+      if (n == name) return v;
+    throw turgor::Error("no array " + std::string(name));
+  };
+  const auto& kind = array(pd.point_ints, "kind");
+  const auto& pressure = array(pd.point_scalars, "pressure_Pa");
+  turgor::io::XyzFrame f;
+  std::vector<std::int64_t> cell_id, layer;
+  std::vector<double> kpa;
+  for (std::size_t k = 0; k < pd.points.size(); ++k) {
+    f.species.push_back(kind[k] == 0 ? "F" : "W");
+    f.positions.push_back(pd.points[k] * 1e6);
+    cell_id.push_back(array(pd.point_ints, "cell_id")[k]);
+    layer.push_back(array(pd.point_ints, "layer")[k]);
+    kpa.push_back(pressure[k] * 1e-3);
+  }
+  f.columns = {{"cell_id", cell_id}, {"layer", layer}, {"x_over_x0", array(pd.point_scalars, "x_over_x0")},
+               {"pressure_kPa", kpa}};
+  std::ostringstream bx;
+  bx << boundary_x;
+  f.info = {{"boundary_x_over_x0", bx.str()}, {"units", "um"}};
+  xyz.add(f);
 }
 
 void append_rows(std::vector<CellRow>& rows, const turgor::Tissue& t, const std::string& material,
@@ -357,7 +346,7 @@ int run(const Options& opt, const Method& method) {
     for (const std::string condition : {"uniform", "case_hardened"}) {
       const turgor::CaseHardeningProfile profile =
           condition == std::string("uniform") ? turgor::CaseHardeningProfile{{1.0}} : hardened;
-      std::ostringstream xyz;
+      turgor::io::XyzSeries xyz;
       std::vector<std::pair<double, std::string>> series;
       const std::string stem = name + "_" + condition;
       append_rows(rows, fresh, name, condition, 1.0, ones, fresh_run.steps, fresh_run.converged);
@@ -393,8 +382,7 @@ int run(const Options& opt, const Method& method) {
         (void)write_summary(rows, opt.out / "summary.csv", false);
       }
       turgor::io::write_pvd(opt.out / "snapshots" / (stem + ".pvd"), series);
-      turgor::io::write_atomically(opt.out / "snapshots" / (stem + ".xyz"),
-                                   [&](std::ostream& o) { o << xyz.str(); });
+      xyz.write(opt.out / "snapshots" / (stem + ".xyz"));
       if (interrupted) break;
     }
   }

@@ -66,47 +66,6 @@ Row measure(const CellT& cell, double x, std::size_t steps, bool converged, doub
   return r;
 }
 
-template <class CellT>
-void write_snapshot(const CellT& cell, const std::filesystem::path& path, double x) {
-  turgor::io::PolyData pd;
-  const auto& f = cell.fluid();
-  const auto& w = cell.wall();
-  const std::size_t nf = f.size(), nw = w.size();
-  std::vector<std::int32_t> kind;
-  std::vector<double> pressure, density, mass;
-  for (std::size_t i = 0; i < nf; ++i) {
-    pd.points.push_back(f.position[i]);
-    kind.push_back(0);
-    pressure.push_back(f.pressure[i]);
-    density.push_back(f.density[i]);
-    mass.push_back(f.mass[i]);
-  }
-  std::vector<std::int32_t> outline;
-  for (std::size_t k = 0; k < nw; ++k) {
-    outline.push_back(static_cast<std::int32_t>(pd.points.size()));
-    pd.points.push_back(w.position[k]);
-    kind.push_back(1);
-    pressure.push_back(0.0);
-    density.push_back(0.0);
-    mass.push_back(w.mass);
-  }
-  outline.push_back(outline.front());
-  for (std::size_t k = 0; k < nw; ++k) {
-    pd.points.push_back(w.virtual_position[k]);
-    kind.push_back(2);
-    pressure.push_back(0.0);
-    density.push_back(0.0);
-    mass.push_back(0.0);
-  }
-  pd.point_ints.emplace_back("kind", kind);  // 0 fluid, 1 wall, 2 virtual
-  pd.point_scalars.emplace_back("pressure_Pa", pressure);
-  pd.point_scalars.emplace_back("density_kg_m3", density);
-  pd.point_scalars.emplace_back("mass_kg", mass);
-  pd.polylines.push_back(outline);
-  pd.field_data.emplace_back("x_over_x0", std::vector<double>{x});
-  turgor::io::write_vtp(path, pd);
-}
-
 std::string state_tag(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", x);
@@ -197,7 +156,7 @@ int run(const Method& method, const turgor::scene::Scene& scene) {
     if (x == 1.0) cell.set_fresh_reference();
     const double secs = std::chrono::duration<double>(clock::now() - t0).count();
     rows.push_back(measure(cell, x, steps, converged, dt, secs, cell.fresh().fluid_mass, limiting));
-    write_snapshot(cell, out / ("single_cell_" + state_tag(x) + ".vtp"), x);
+    turgor::io::write_vtp(out / ("single_cell_" + state_tag(x) + ".vtp"), turgor::io::cell_poly_data(cell, x, true));
   }
 
   const Row& f = rows.front();

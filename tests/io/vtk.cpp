@@ -403,3 +403,43 @@ TEST_CASE("pvd collection is well formed") {
   CHECK_THROWS_AS(turgor::io::write_pvd(p, {{1.0, ""}}), turgor::ParameterError);
   CHECK(dir.entries() == 1);
 }
+
+#include "turgor/cell/cell.hpp"
+#include "turgor/materials/apple.hpp"
+#include "turgor/tissue/tissue.hpp"
+
+TEST_CASE("cell_poly_data and tissue_poly_data: one mapping of particles to points and arrays") {
+  const turgor::Cell cell(turgor::materials::apple(24));
+  const std::size_t nf = cell.fluid().size(), nw = cell.wall().size();
+  const PolyData d = turgor::io::cell_poly_data(cell, 0.6, true);
+  REQUIRE(d.points.size() == nf + 2 * nw);
+  REQUIRE(d.polylines.size() == 1);
+  CHECK(d.polylines[0].size() == nw + 1);
+  CHECK(d.polylines[0].front() == static_cast<std::int32_t>(nf));
+  CHECK(d.polylines[0].back() == d.polylines[0].front());
+  REQUIRE(d.point_ints.size() == 1);
+  const auto& kind = d.point_ints[0].second;
+  CHECK(kind[0] == 0);
+  CHECK(kind[nf] == 1);
+  CHECK(kind[nf + nw] == 2);
+  CHECK(d.points[nf + nw] == cell.wall().virtual_position[0]);
+  for (const auto& [name, v] : d.point_scalars) CHECK_MESSAGE(v.size() == d.points.size(), name);
+  CHECK(d.point_scalars[0].first == "pressure_Pa");
+  CHECK(d.point_scalars[0].second[0] == cell.fluid().pressure[0]);
+  CHECK(d.field_data.at(0).second.at(0) == 0.6);
+
+  const turgor::CellParameters p = turgor::materials::apple(24);
+  const turgor::TissueParameters tp{};
+  const turgor::Tissue t(p, turgor::block_layout(1, 2, turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)), tp);
+  const PolyData td = turgor::io::tissue_poly_data(t, {1.0, 0.5}, 0.5);
+  const std::size_t n0 = t.cell(0).fluid().size() + t.cell(0).wall().size();
+  CHECK(td.points.size() == n0 + t.cell(1).fluid().size() + t.cell(1).wall().size());
+  CHECK(td.polylines.size() == 2);
+  for (const auto& [name, v] : td.point_ints) CHECK_MESSAGE(v.size() == td.points.size(), name);
+  for (const auto& [name, v] : td.point_scalars) CHECK_MESSAGE(v.size() == td.points.size(), name);
+  CHECK(td.point_ints[1].first == "cell_id");
+  CHECK(td.point_ints[1].second[n0 - 1] == 0);
+  CHECK(td.point_ints[1].second[n0] == 1);
+  CHECK(td.point_scalars.back().second[n0] == 0.5);
+  CHECK_THROWS_AS((void)turgor::io::tissue_poly_data(t, {1.0}, 1.0), turgor::ParameterError);
+}

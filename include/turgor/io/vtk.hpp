@@ -6,7 +6,8 @@
 /// Files are ASCII VTK XML, `version="0.1"`, `byte_order="LittleEndian"`, with `Float64` for
 /// coordinates and scalars and `Int32` for integer arrays, connectivity and offsets. Both writers
 /// validate everything before opening the file and write through AtomicFile, so an invalid
-/// input or a failed write never leaves a partial file behind.
+/// input or a failed write never leaves a partial file behind. `append_cell`,
+/// `cell_poly_data` and `tissue_poly_data` map a cell or a tissue to PolyData.
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -284,6 +285,87 @@ inline void write_pvd(const std::filesystem::path& path,
     os << "  </Collection>\n";
     os << "</VTKFile>\n";
   });
+}
+
+/// A per-point array of `d` by name, created (empty) when missing.
+template <class T>
+[[nodiscard]] std::vector<T>& point_array(std::vector<std::pair<std::string, std::vector<T>>>& arrays,
+                                          std::string_view name) {
+  for (auto& [n, v] : arrays)
+    if (n == name) return v;
+  return arrays.emplace_back(std::string(name), std::vector<T>{}).second;
+}
+
+/// Appends one cell (a BasicCell, or anything with fluid() and wall() particle sets) to `d`:
+/// the fluid particles, then the wall particles with the closed wall outline as a polyline,
+/// then, when `virtual_particles`, the wall's virtual particles. Per-point arrays: `kind`
+/// (0 fluid, 1 wall, 2 virtual), `pressure_Pa`, `density_kg_m3` and `mass_kg` (0 where a kind
+/// has none). The one cell-to-PolyData mapping of every program.
+template <class CellT>
+void append_cell(PolyData& d, const CellT& cell, bool virtual_particles = false) {
+  // Every array exists before any reference is taken: creating one may move the others.
+  for (const char* name : {"pressure_Pa", "density_kg_m3", "mass_kg"}) (void)point_array(d.point_scalars, name);
+  auto& kind = point_array(d.point_ints, "kind");
+  auto& pressure = point_array(d.point_scalars, "pressure_Pa");
+  auto& density = point_array(d.point_scalars, "density_kg_m3");
+  auto& mass = point_array(d.point_scalars, "mass_kg");
+  const auto add = [&](const Vec2& x, std::int32_t k, double p, double rho, double m) {
+    d.points.push_back(x);
+    kind.push_back(k);
+    pressure.push_back(p);
+    density.push_back(rho);
+    mass.push_back(m);
+  };
+  const auto& f = cell.fluid();
+  const auto& w = cell.wall();
+  for (std::size_t i = 0; i < f.size(); ++i) add(f.position[i], 0, f.pressure[i], f.density[i], f.mass[i]);
+  std::vector<std::int32_t> outline;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    outline.push_back(static_cast<std::int32_t>(d.points.size()));
+    add(w.position[k], 1, 0.0, 0.0, w.mass);
+  }
+  if (!outline.empty()) {
+    outline.push_back(outline.front());
+    d.polylines.push_back(std::move(outline));
+  }
+  if (virtual_particles)
+    for (std::size_t k = 0; k < w.size(); ++k) add(w.virtual_position[k], 2, 0.0, 0.0, 0.0);
+}
+
+/// One cell as PolyData (append_cell), with the field `x_over_x0`.
+template <class CellT>
+[[nodiscard]] PolyData cell_poly_data(const CellT& cell, double x_over_x0, bool virtual_particles = false) {
+  PolyData d;
+  append_cell(d, cell, virtual_particles);
+  d.field_data.emplace_back("x_over_x0", std::vector<double>{x_over_x0});
+  return d;
+}
+
+/// A tissue (a BasicTissue: cells() and layout()) as PolyData: every cell by append_cell, and
+/// per point `cell_id`, `layer` and `x_over_x0` (`x_over_x0[i]`: cell i's moisture), with the
+/// field `x_over_x0_boundary`.
+template <class TissueT>
+[[nodiscard]] PolyData tissue_poly_data(const TissueT& tissue, const std::vector<double>& x_over_x0,
+                                        double boundary_x_over_x0) {
+  if (x_over_x0.size() != tissue.cells().size())
+    throw ParameterError("tissue_poly_data: X/X0 values (one per cell)", static_cast<double>(x_over_x0.size()),
+                         "= " + std::to_string(tissue.cells().size()));
+  PolyData d;
+  std::vector<std::int32_t> cell_id, layer;
+  std::vector<double> moisture;
+  for (std::size_t i = 0; i < tissue.cells().size(); ++i) {
+    const std::size_t before = d.points.size();
+    append_cell(d, tissue.cells()[i]);
+    const std::size_t n = d.points.size() - before;
+    cell_id.insert(cell_id.end(), n, static_cast<std::int32_t>(i));
+    layer.insert(layer.end(), n, static_cast<std::int32_t>(tissue.layout().layer[i]));
+    moisture.insert(moisture.end(), n, x_over_x0[i]);
+  }
+  d.point_ints.emplace_back("cell_id", std::move(cell_id));
+  d.point_ints.emplace_back("layer", std::move(layer));
+  d.point_scalars.emplace_back("x_over_x0", std::move(moisture));
+  d.field_data.emplace_back("x_over_x0_boundary", std::vector<double>{boundary_x_over_x0});
+  return d;
 }
 
 }  // namespace turgor::io
