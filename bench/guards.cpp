@@ -24,10 +24,7 @@ void relax_guards(benchmark::State& state) {
     state.PauseTiming();
     turgor::Cell cell = start;
     state.ResumeTiming();
-    try {
-      (void)turgor::relax(cell, s);
-    } catch (const turgor::ConvergenceError&) {  // the cap: expected
-    }
+    (void)turgor::relax(cell, s);  // ends at the cap
     benchmark::DoNotOptimize(cell.fluid().position.data());
   }
   state.counters["us_per_step"] = benchmark::Counter(

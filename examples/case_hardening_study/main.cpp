@@ -318,14 +318,11 @@ int run(const Options& opt, const Method& method) {
       progress(what);
       const auto t0 = clock::now();
       Finished f;
-      try {
-        const auto r = turgor::relax(t, settings, stop.get_token());
-        if (r.stopped) return Finished{r.steps, false, true};
-        f = {r.steps, true, false};
-      } catch (const turgor::ConvergenceError& e) {
-        std::fprintf(stderr, "    %s: %s\n", what.c_str(), e.what());
-        f = {e.steps(), false, false};
-      }
+      const auto r = turgor::relax(t, settings, stop.get_token());
+      if (r.status == turgor::RelaxationStatus::stopped) return Finished{r.steps, false, true};
+      if (r.status == turgor::RelaxationStatus::step_cap)
+        std::fprintf(stderr, "    %s: %s\n", what.c_str(), turgor::outcome_message(r, settings).c_str());
+      f = {r.steps, r.converged(), false};
       store.save(key, t, {f.steps, f.converged});
       ++done_states;
       ++(is_fresh ? fresh_done : dried_done);

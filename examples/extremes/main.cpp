@@ -1,10 +1,10 @@
 // extremes: every extreme case of docs/extremes.md at full (paper) resolution.
 //
 // Each case changes one thing against the fresh apple cell and ends in one documented way:
-// equilibrium, an InstabilityError naming step, particle, quantity and value, a
-// ConvergenceError at the step cap, or a ParameterError refusing the input. The program
+// equilibrium, an InstabilityError naming step, particle, quantity and value, the step cap
+// (outcome "ConvergenceError"), or a ParameterError refusing the input. The program
 // prints a table and writes DIR/extremes.csv (all-or-nothing). tests/cell/extremes_physics.cpp
-// runs the same cases (examples/extremes/cases.hpp) at coarse resolution with step caps.
+// runs the same cases (turgor/protocol/extreme_cases.hpp) at coarse resolution with step caps.
 //
 //   extremes [--scene FILE] [--wall-particles 96] [--max-steps 400000] [--tissue 20x20]
 //            [--tissue-max-steps 2000] [--only SUBSTRING] [--out DIR]
@@ -19,11 +19,11 @@
 #include <turgor/io/csv.hpp>
 #include <turgor/scene/scene.hpp>
 
-#include "cases.hpp"
+#include <turgor/protocol/extreme_cases.hpp>
 
 int main(int argc, char** argv) {
   CLI::App app{"The extreme cases of docs/extremes.md: which of the documented outcomes each has"};
-  extremes::Resolution res;
+  turgor::protocol::extremes::Resolution res;
   std::string out = "extremes_out";
   std::string only;
   int tissue_rows = res.tissue_rows, tissue_columns = res.tissue_columns;
@@ -74,18 +74,18 @@ int main(int argc, char** argv) {
   bool violation = false;
   try {
     std::filesystem::create_directories(out);
-    for (const extremes::Case& c : extremes::cases()) {
+    for (const turgor::protocol::extremes::Case& c : turgor::protocol::extremes::cases()) {
       if (!only.empty() && c.name.find(only) == std::string::npos) continue;
       std::fprintf(stderr, "extremes: %s (%s)...\n", c.name.c_str(), c.change.c_str());
-      const extremes::Result r = c.run(res);
-      violation = violation || r.outcome == extremes::Outcome::violation;
+      const turgor::protocol::extremes::Result r = c.run(res);
+      violation = violation || r.outcome == turgor::protocol::extremes::Outcome::violation;
       const auto opt = [](double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; };
-      table.add_row({r.name, c.change, std::string(extremes::name(r.outcome)), r.steps,
+      table.add_row({r.name, c.change, std::string(turgor::protocol::extremes::name(r.outcome)), r.steps,
                      r.relaxation_steps, opt(r.area_over_hexagon), opt(r.area_over_fresh),
                      opt(r.density_error), r.escaped, r.finite, r.dt_reductions,
                      opt(r.dt * 1e9), r.limiting, r.seconds, r.message});
       std::printf("%-32s %-17s %9zu %8.4f %8.4f %8.2e %4zu %7.1f  %s\n", r.name.c_str(),
-                  std::string(extremes::name(r.outcome)).c_str(), r.steps, r.area_over_hexagon,
+                  std::string(turgor::protocol::extremes::name(r.outcome)).c_str(), r.steps, r.area_over_hexagon,
                   r.area_over_fresh, r.density_error, r.dt_reductions, r.seconds,
                   r.message.c_str());
       std::fflush(stdout);

@@ -138,19 +138,12 @@ int run(const Method& method, const turgor::scene::Scene& scene) {
                  x, lim.stable() * 1e9, std::string(lim.limiting()).c_str(), lim.acoustic * 1e9,
                  lim.viscous * 1e9, lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9,
                  lim.osmosis * 1e9);
-    std::size_t steps = 0;
-    bool converged = true;
-    double dt = 0.0;
-    try {
-      const turgor::RelaxationReport rep = turgor::relax(cell, settings);
-      steps = rep.steps;
-      dt = rep.dt;
-    } catch (const turgor::ConvergenceError& e) {
-      std::fprintf(stderr, "  %s\n", e.what());
-      steps = e.steps();
-      converged = false;
-      dt = cell.time_step_limits().stable();
-    }
+    const turgor::RelaxationReport rep = turgor::relax(cell, settings);
+    const std::size_t steps = rep.steps;
+    const bool converged = rep.converged();
+    // At a step cap the table's dt is the stable step at the cap (as it always was).
+    const double dt = converged ? rep.dt : cell.time_step_limits().stable();
+    if (!converged) std::fprintf(stderr, "  %s\n", turgor::outcome_message(rep, settings).c_str());
     all_converged = all_converged && converged;
     const std::string limiting(cell.time_step_limits().limiting());  // before L0' is set
     if (x == 1.0) cell.set_fresh_reference();

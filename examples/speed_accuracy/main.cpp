@@ -149,16 +149,12 @@ std::vector<double> states_for(const Config& c) {
 /// Relaxes `thing` (a cell or a tissue); false when the step cap was reached.
 template <class T>
 bool settle(T& thing, const turgor::RelaxationSettings& s, std::stop_source& stop, Outcome& out) {
-  try {
-    const auto r = turgor::relax(thing, s, stop.get_token());
-    out.steps += r.steps;
-    if (r.stopped) out.interrupted = true;
-    return !r.stopped;
-  } catch (const turgor::ConvergenceError& e) {
-    std::fprintf(stderr, "      %s\n", e.what());
-    out.steps += e.steps();
-    return false;
-  }
+  const auto r = turgor::relax(thing, s, stop.get_token());
+  out.steps += r.steps;
+  if (r.status == turgor::RelaxationStatus::stopped) out.interrupted = true;
+  if (r.status == turgor::RelaxationStatus::step_cap)
+    std::fprintf(stderr, "      %s\n", turgor::outcome_message(r, s).c_str());
+  return r.converged();
 }
 
 template <class Policies>

@@ -1,7 +1,7 @@
 // The extreme cases of docs/extremes.md at coarse resolution (24 wall particles) with step
 // caps: each must end in the outcome the table documents, and an equilibrium must have no
-// NaN and no fluid particle outside its wall. The cases themselves are shared with the
-// `extremes` example (examples/extremes/cases.hpp), which runs them at the paper's resolution.
+// NaN and no fluid particle outside its wall. The cases are the library's
+// (turgor/protocol/extreme_cases.hpp); the `extremes` example runs them at the paper's resolution.
 #include <doctest/doctest.h>
 
 #include "../support/approx.hpp"
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "../../examples/extremes/cases.hpp"
+#include "turgor/protocol/extreme_cases.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -17,6 +17,7 @@
 
 namespace {
 
+namespace extremes = turgor::protocol::extremes;
 using extremes::Outcome;
 
 extremes::Result run(const std::string& name, std::size_t max_steps, int wall_particles = 24) {
@@ -51,7 +52,7 @@ void check_equilibrium(const extremes::Result& r) {
   CHECK(r.density_error < 0.05);
 }
 
-/// A ConvergenceError at the cap leaves a finite state with every fluid particle inside.
+/// The step cap (outcome "ConvergenceError") leaves a finite state with every fluid particle inside.
 void check_capped(const extremes::Result& r, std::size_t cap) {
   CHECK(r.outcome == Outcome::convergence);
   CHECK(contains(r.message, "max_steps = " + std::to_string(cap)));

@@ -3,24 +3,35 @@
 #include <doctest/doctest.h>
 
 #include <stop_token>
+#include <string>
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/materials/apple.hpp"
 
-TEST_CASE("a relaxation that hits its step cap throws ConvergenceError with the residuals") {
+TEST_CASE("a relaxation that hits its step cap reports step_cap with the residuals, no exception") {
   turgor::Cell cell(turgor::materials::apple(24));
   turgor::RelaxationSettings s;
   s.max_steps = 1000;
   s.check_interval = 100;
   s.window_steps = 500;
-  try {
-    (void)turgor::relax(cell, s);
-    FAIL("expected ConvergenceError");
-  } catch (const turgor::ConvergenceError& e) {
-    CHECK(e.steps() == 1000);
-    CHECK(e.area_drift() > s.area_drift_tolerance);  // the hexagon is still inflating
-    CHECK(std::string(e.what()).find("max_steps = 1000") != std::string::npos);
-  }
+  const turgor::RelaxationReport r = turgor::relax(cell, s);
+  CHECK(r.status == turgor::RelaxationStatus::step_cap);
+  CHECK_FALSE(r.converged());
+  CHECK(r.steps == 1000);
+  CHECK(r.area_drift > s.area_drift_tolerance);  // the hexagon is still inflating
+  const std::string msg = turgor::outcome_message(r, s);
+  CHECK(msg.find("max_steps = 1000") != std::string::npos);
+  CHECK(msg.find("area drift") != std::string::npos);
+  CHECK(turgor::name(r.status) == "step_cap");
+}
+
+TEST_CASE("a relaxation that converges says so in its status") {
+  turgor::Cell cell(turgor::materials::apple(24));
+  const turgor::RelaxationReport r = turgor::relax(cell);
+  CHECK(r.status == turgor::RelaxationStatus::converged);
+  CHECK(r.converged());
+  CHECK(r.area_drift < turgor::RelaxationSettings{}.area_drift_tolerance);
+  CHECK(turgor::outcome_message(r, {}).find("converged after") != std::string::npos);
 }
 
 TEST_CASE("the observer sees every check and a stop request ends the run between steps") {
@@ -38,8 +49,8 @@ TEST_CASE("the observer sees every check and a stop request ends the run between
     if (calls == 4) source.request_stop();
   };
   const auto r = turgor::relax(cell, s, source.get_token());
-  CHECK(r.stopped);
-  CHECK_FALSE(r.converged);
+  CHECK(r.status == turgor::RelaxationStatus::stopped);
+  CHECK_FALSE(r.converged());
   CHECK(r.steps == 200);
   CHECK(calls == 4);
 }

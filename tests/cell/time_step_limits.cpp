@@ -53,11 +53,7 @@ TEST_CASE("osmosis limit: stable at the limit, unstable at 3x it (lambda dt = 3 
     s.max_steps = 4000;
     s.max_dt_reductions = 0;  // any runaway is a failure, not a rescue
     s.dt_update_interval = 10;
-    try {
-      turgor::relax(cell, s);
-    } catch (const turgor::ConvergenceError&) {
-      // the cap is fine: the point is that nothing blew up
-    }
+    (void)turgor::relax(cell, s);  // the cap is fine: the point is that nothing blew up
     for (double rho : cell.fluid().density) REQUIRE(std::isfinite(rho));
     CHECK(cell.density_error() < 0.05);
   }
@@ -82,10 +78,7 @@ TEST_CASE("osmosis limit: the derived rate is sharp — the pressure mode turns 
     s.max_steps = 4000;
     s.fixed_dt = lambda_dt * cell.time_step_limits().osmosis;
     s.max_dt_reductions = 0;
-    try {
-      turgor::relax(cell, s);
-    } catch (const turgor::ConvergenceError&) {
-    }
+    (void)turgor::relax(cell, s);  // ends at the cap
     return cell.density_error();
   };
   CHECK(density_error_at(1.9) < 1e-5);
@@ -112,6 +105,6 @@ TEST_CASE("force limit: the 192-particle apple cell starts at the stable dt (it 
   s.max_dt_reductions = 0;
   // The start is still a violent transient (density error about 0.11 at step 300, settling
   // later: the same cell relaxes through X/X0 = 0.3); what must hold is that no guard fires.
-  CHECK_THROWS_AS(turgor::relax(cell, s), turgor::ConvergenceError);
+  CHECK(turgor::relax(cell, s).status == turgor::RelaxationStatus::step_cap);
   CHECK(cell.density_error() < s.max_density_error);
 }

@@ -9,10 +9,12 @@
 ///    E_ref = |P_T0| A_hex Z0 (the fresh turgor times the initial cell volume), which stays
 ///    positive when a dried state's turgor is zero.
 /// Pressure alone is not a criterion: a stiff fluid keeps P close to P_T while mass is still
-/// flowing (trial-cell.md §4.3). Reaching `max_steps` first throws ConvergenceError with both
-/// residuals (DESIGN.md §5.9); a stop request (std::stop_token) is honoured between steps and
-/// returns with `stopped` set. A non-finite kinetic energy throws InstabilityError naming the
-/// step. Progress goes to an optional observer; the library never prints.
+/// flowing. The report's `status` is the one outcome of a relaxation that ran: `converged`,
+/// `step_cap` (max_steps reached first: not an error, the report carries both residuals and
+/// `outcome_message` words them) or `stopped` (a std::stop_token request, honoured between
+/// steps). A state that cannot be continued - a non-finite kinetic energy, a guard that stops
+/// the run - throws InstabilityError naming the step. Progress goes to an optional observer;
+/// the library never prints.
 ///
 /// Kinetic damping (Cundall's dynamic relaxation; off unless `kinetic_damping_interval` > 0):
 /// every `kinetic_damping_interval` steps the kinetic energy is sampled, and when it has fallen
@@ -56,6 +58,7 @@
 #include <sstream>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "turgor/cell/time_step.hpp"
@@ -102,9 +105,25 @@ struct RelaxationSettings {
   std::function<void(const RelaxationProgress&)> observer;  ///< called at every check
 };
 
+/// How a relaxation ended (file comment).
+enum class RelaxationStatus {
+  converged,  ///< both criteria met
+  step_cap,   ///< max_steps reached first; the report holds the residuals at the cap
+  stopped,    ///< a stop request ended it between steps
+};
+
+[[nodiscard]] constexpr std::string_view name(RelaxationStatus s) noexcept {
+  switch (s) {
+    case RelaxationStatus::converged: return "converged";
+    case RelaxationStatus::step_cap: return "step_cap";
+    case RelaxationStatus::stopped: return "stopped";
+  }
+  return "?";
+}
+
 struct RelaxationReport {
-  bool converged = false;
-  bool stopped = false;
+  RelaxationStatus status = RelaxationStatus::step_cap;  ///< the outcome
+  [[nodiscard]] bool converged() const noexcept { return status == RelaxationStatus::converged; }
   std::size_t steps = 0;
   double time = 0.0;          ///< simulated time [s]
   double dt = 0.0;            ///< last step [s]
@@ -299,7 +318,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   double ke_guard_last = 0.0;   // KE/E_ref at the previous guard check
   for (std::size_t n = 1; n <= s.max_steps; ++n) {
     if (stop.stop_requested()) {
-      r.stopped = true;
+      r.status = RelaxationStatus::stopped;
       break;
     }
     if (s.fixed_dt <= 0.0 && n % s.dt_update_interval == 0) {
@@ -379,21 +398,30 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     if (s.observer) s.observer(RelaxationProgress{n, r.time, dt, area, r.area_drift, ke, s.max_steps});
     if (full && n >= s.min_steps && r.area_drift < s.area_drift_tolerance &&
         ke < s.kinetic_energy_tolerance) {
-      r.converged = true;
+      r.status = RelaxationStatus::converged;
       break;
     }
   }
   r.dt = dt;
   r.limits = cell.time_step_limits();
-  if (!r.converged && !r.stopped) {
-    std::ostringstream msg;
-    msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps
-        << ": area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance
-        << "), kinetic energy " << r.kinetic_energy << " (tolerance "
-        << s.kinetic_energy_tolerance << ")";
-    throw ConvergenceError(msg.str(), r.steps, r.area_drift, r.kinetic_energy);
-  }
   return r;
+}
+
+/// The outcome of `r` (relaxed with settings `s`) in words, e.g. for a step cap "turgor:
+/// relaxation did not converge within max_steps = 3000: area drift 2e-3 (tolerance 1e-4),
+/// kinetic energy 4e-3 (tolerance 1e-6)".
+[[nodiscard]] inline std::string outcome_message(const RelaxationReport& r, const RelaxationSettings& s) {
+  std::ostringstream msg;
+  switch (r.status) {
+    case RelaxationStatus::converged: msg << "turgor: relaxation converged after " << r.steps << " steps"; break;
+    case RelaxationStatus::stopped: msg << "turgor: relaxation stopped on request after " << r.steps << " steps"; break;
+    case RelaxationStatus::step_cap:
+      msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps << ": area drift "
+          << r.area_drift << " (tolerance " << s.area_drift_tolerance << "), kinetic energy " << r.kinetic_energy
+          << " (tolerance " << s.kinetic_energy_tolerance << ")";
+      break;
+  }
+  return msg.str();
 }
 
 }  // namespace turgor

@@ -1,13 +1,14 @@
 #pragma once
 /// \file
-/// The extreme cases of docs/extremes.md, shared by the `extremes` example (paper resolution)
-/// and tests/cell/extremes_physics.cpp (coarse resolution, step caps).
+/// The extreme cases of docs/extremes.md, run by the `extremes` example (paper resolution)
+/// and by tests/cell/extremes_physics.cpp (coarse resolution, step caps).
 ///
 /// Each case changes one thing against the fresh apple cell of materials/apple.hpp and ends
 /// in one documented way: equilibrium (relax() converged, every quantity finite, no fluid
 /// particle outside its wall polygon), an InstabilityError (a guard or the cell named the
-/// step, particle, quantity and value), a ConvergenceError at the step cap (with the
-/// residuals), or a ParameterError refusing the input before anything runs.
+/// step, particle, quantity and value), the step cap (relax() reported step_cap, with the
+/// residuals; the table calls this outcome "ConvergenceError", its name in docs/extremes.md),
+/// or a ParameterError refusing the input before anything runs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,15 +18,15 @@
 #include <string_view>
 #include <vector>
 
-#include <turgor/cell/cell.hpp>
-#include <turgor/cell/drying.hpp>
-#include <turgor/cell/relaxation.hpp>
-#include <turgor/core/error.hpp>
-#include <turgor/materials/apple.hpp>
-#include <turgor/materials/materials.hpp>
-#include <turgor/tissue/tissue.hpp>
+#include "turgor/cell/cell.hpp"
+#include "turgor/cell/drying.hpp"
+#include "turgor/cell/relaxation.hpp"
+#include "turgor/core/error.hpp"
+#include "turgor/materials/apple.hpp"
+#include "turgor/materials/materials.hpp"
+#include "turgor/tissue/tissue.hpp"
 
-namespace extremes {
+namespace turgor::protocol::extremes {
 
 enum class Outcome { equilibrium, instability, convergence, refused, violation };
 
@@ -33,7 +34,7 @@ enum class Outcome { equilibrium, instability, convergence, refused, violation }
   switch (o) {
     case Outcome::equilibrium: return "equilibrium";
     case Outcome::instability: return "InstabilityError";
-    case Outcome::convergence: return "ConvergenceError";
+    case Outcome::convergence: return "ConvergenceError";  // the step cap (file comment)
     case Outcome::refused: return "ParameterError";
     case Outcome::violation: return "VIOLATION";  // converged with NaN or escaped fluid: a bug
   }
@@ -132,7 +133,8 @@ class Watch {
   double hexagon_area_;
 };
 
-/// Runs `body(result)` and classifies how it ended.
+/// Runs `body(result)` and classifies how it ended: the body returns early, with the outcome
+/// set, at a step cap (capped()); an exception is an instability or a refusal.
 template <class Body>
 Result classify(std::string name, Body&& body) {
   Result r;
@@ -140,10 +142,7 @@ Result classify(std::string name, Body&& body) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     body(r);
-    r.outcome = Outcome::equilibrium;
-  } catch (const turgor::ConvergenceError& e) {
-    r.outcome = Outcome::convergence;
-    r.message = e.what();
+    if (r.outcome != Outcome::convergence) r.outcome = Outcome::equilibrium;
   } catch (const turgor::InstabilityError& e) {
     r.outcome = Outcome::instability;
     r.message = e.what();
@@ -163,6 +162,15 @@ inline turgor::RelaxationSettings settings(std::size_t max_steps, double dt_fact
   return s;
 }
 
+/// True when `rep` (relaxed with `s`) ended at the step cap: the case ends there, its outcome
+/// and message set.
+inline bool capped(Result& r, const turgor::RelaxationReport& rep, const turgor::RelaxationSettings& s) {
+  if (rep.status != turgor::RelaxationStatus::step_cap) return false;
+  r.outcome = Outcome::convergence;
+  r.message = turgor::outcome_message(rep, s);
+  return true;
+}
+
 inline void note(Result& r, const turgor::RelaxationReport& rep) {
   r.dt_reductions = rep.dt_reductions;
   r.relaxation_steps = rep.steps;
@@ -179,7 +187,8 @@ inline Case fresh_case(std::string name, std::string change,
               const Watch watch(r, cell);
               turgor::RelaxationSettings s = settings(res.max_steps, dt_factor);
               s.guard_interval = guard_interval;
-              note(r, turgor::relax(cell, s));
+              const auto rep = turgor::relax(cell, s);
+              if (!capped(r, rep, s)) note(r, rep);
             });
           }};
 }
@@ -192,12 +201,15 @@ Case drying_case(std::string name, std::string change, std::vector<double> state
               turgor::Cell cell(res.base(res.wall_particles));
               double fresh_area = 0.0;
               const Watch watch(r, cell, &fresh_area);
-              (void)turgor::relax(cell, settings(res.max_steps));
+              const turgor::RelaxationSettings s = settings(res.max_steps);
+              if (capped(r, turgor::relax(cell, s), s)) return;
               cell.set_fresh_reference();
               fresh_area = std::abs(cell.polygon_area());
               for (double x : states) {
                 turgor::prepare_dried_state(cell, x, method);
-                note(r, turgor::relax(cell, settings(res.max_steps)));
+                const auto rep = turgor::relax(cell, s);
+                if (capped(r, rep, s)) return;
+                note(r, rep);
               }
             });
           }};
@@ -218,7 +230,7 @@ std::function<turgor::CellParameters(const Resolution&)> base_with(F change) {
 /// A cell of fresh diameter d0 [m] by apple's own derivation (materials/apple.hpp): hexagon
 /// perimeter pi d0 / lambda0, height 2 d0 / 3, T0 = 2 um and G from the Laplace relation so
 /// the relaxed cell has diameter d0; every derived number (dx, masses, f0, gamma, k_b, dt)
-/// then follows from these (DESIGN.md §3).
+/// then follows from these.
 inline turgor::CellParameters sized_apple(int n, double d0) {
   const double turgor0 = 200.0e3, t0 = 2.0e-6;
   return turgor::materials::detail::sized_cell(
@@ -243,14 +255,16 @@ inline std::vector<Case> cases() {
                    turgor::Cell cell(res.base(res.wall_particles));
                    double fresh_area = 0.0;
                    const detail::Watch watch(r, cell, &fresh_area);
-                   (void)turgor::relax(cell, detail::settings(res.max_steps));
+                   const turgor::RelaxationSettings set = detail::settings(res.max_steps);
+                   if (detail::capped(r, turgor::relax(cell, set), set)) return;
                    cell.set_fresh_reference();
                    fresh_area = std::abs(cell.polygon_area());
                    turgor::CellState s = cell.state();
                    s.turgor = 0.0;
                    s.osmotic_potential = 0.0;
                    cell.set_state(s);
-                   detail::note(r, turgor::relax(cell, detail::settings(res.max_steps)));
+                   const auto rep = turgor::relax(cell, set);
+                   if (!detail::capped(r, rep, set)) detail::note(r, rep);
                  });
                }});
   c.push_back(detail::fresh_case("K x 100", "compression_modulus 3 MPa -> 300 MPa",
@@ -280,7 +294,9 @@ inline std::vector<Case> cases() {
                    const turgor::TissueParameters tp{};
                    turgor::Tissue t(p, turgor::block_layout(1, 1, turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)), tp);
                    const detail::Watch watch(r, t);
-                   detail::note(r, turgor::relax(t, detail::settings(res.max_steps)));
+                   const turgor::RelaxationSettings s = detail::settings(res.max_steps);
+                   const auto rep = turgor::relax(t, s);
+                   if (!detail::capped(r, rep, s)) detail::note(r, rep);
                  });
                }});
   c.push_back({"tissue of rows x columns cells", "Tissue of block_layout(rows, columns), capped",
@@ -295,10 +311,11 @@ inline std::vector<Case> cases() {
                    turgor::RelaxationSettings s = detail::settings(res.tissue_max_steps);
                    s.check_interval = std::min<std::size_t>(s.check_interval, res.tissue_max_steps);
                    s.window_steps = std::max(s.check_interval, std::min<std::size_t>(s.window_steps, res.tissue_max_steps));
-                   detail::note(r, turgor::relax(t, s));
+                   const auto rep = turgor::relax(t, s);
+                   if (!detail::capped(r, rep, s)) detail::note(r, rep);
                  });
                }});
   return c;
 }
 
-}  // namespace extremes
+}  // namespace turgor::protocol::extremes
