@@ -1,14 +1,9 @@
-// single_cell: one apple cell, relaxed fresh, then dried to X/X0 = 0.8, 0.6, 0.4, 0.3.
-//
-// Each dried state starts from the previous equilibrium (turgor/protocol/series.hpp): the
-// fluid and wall masses are set for the state, the drying method imposes turgor, osmotic
-// potential and permeability, and the cell relaxes again. The table on stdout and
+// single_cell: one apple cell, relaxed fresh, then dried to X/X0 = 0.8, 0.6, 0.4, 0.3, each
+// state from the previous equilibrium (turgor/protocol/series.hpp). The table on stdout and
 // DIR/single_cell.csv have one row per state, fresh first (turgor/protocol/cell_table.hpp);
-// DIR/single_cell_<x>.vtp are ParaView snapshots.
-//
-// Every parameter can come from a TOML scene file (--scene FILE, docs/scene.md); options given
-// on the command line override the file, and --print-scene prints the merged scene and exits.
-// DIR/scene.toml records the effective scene of each run.
+// DIR/single_cell_<x>.vtp are ParaView snapshots. Every parameter can come from a TOML scene
+// file (--scene FILE, docs/scene.md); options given override it, --print-scene prints the
+// merged scene and exits, and DIR/scene.toml records the effective scene of each run.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
@@ -106,15 +101,13 @@ int main(int argc, char** argv) {
   // The variables start at the built-in defaults so that --help shows them; only the options
   // actually given (count() > 0) are applied, on top of the scene file.
   const sc::Scene defaults = default_scene();
-  std::string scene_file;
+  std::string scene_file;  // empty: none
   bool print_scene = false;
   std::string method(sc::name(defaults.method));
   std::string out = defaults.output.directory;
   int wall_particles = defaults.cell.wall_particles;
-  double area_tolerance = defaults.relaxation.area_drift_tolerance;
-  double ke_tolerance = defaults.relaxation.kinetic_energy_tolerance;
-  double wall_inertia_scale = defaults.cell.wall_inertia_scale;
-  double contraction_ratio = defaults.cell.contraction_ratio;
+  double area_tolerance = defaults.relaxation.area_drift_tolerance, wall_inertia_scale = defaults.cell.wall_inertia_scale;
+  double ke_tolerance = defaults.relaxation.kinetic_energy_tolerance, contraction_ratio = defaults.cell.contraction_ratio;
   std::size_t max_steps = static_cast<std::size_t>(defaults.relaxation.max_steps);
   app.add_option("--scene", scene_file, "TOML scene file (docs/scene.md); the options below override it");
   app.add_flag("--print-scene", print_scene, "print the effective scene (defaults, file and options merged) and exit");

@@ -112,4 +112,16 @@ for how in flip cut; do
   cmp "$work/whole/study.csv" "$work/cut/study.csv" || fail "recomputing $state changed study.csv"
   cmp "$work/whole/summary.csv" "$work/cut/summary.csv" || fail "recomputing $state changed summary.csv"
 done
+# A checkpoint of turgor 0.1 (format 1: no version, no checksum) is refused naming both versions.
+cp "$work/cut/study.csv" "$work/study.before"
+f="$ck/apple_fresh.ckpt"
+printf '\x01' | dd of="$f" bs=1 seek=8 conv=notrunc status=none  # the format version
+set +e
+"$exe" "${args[@]}" --out "$work/cut" --resume 2> "$work/old.log"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "a resume from a format-1 checkpoint exited $rc, expected 1"
+grep -q "turgor 0.1" "$work/old.log" && grep -qE "this is turgor [0-9]+\.[0-9]+\.[0-9]+" "$work/old.log" ||
+  fail "the refusal of an old checkpoint does not name both versions: $(cat "$work/old.log")"
+cmp "$work/study.before" "$work/cut/study.csv" || fail "a refused old checkpoint changed study.csv"
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"
