@@ -89,8 +89,10 @@ int main(int argc, char** argv) {
                   r.area_over_fresh, r.density_error, r.dt_reductions, r.seconds,
                   r.message.c_str());
       std::fflush(stdout);
-      table.write(std::filesystem::path(out) / "extremes.csv");  // after every case
+      // After every case, never replacing a longer table (a failed run keeps the last one's).
+      (void)table.write_unless_shorter(std::filesystem::path(out) / "extremes.csv");
     }
+    table.write(std::filesystem::path(out) / "extremes.csv");  // the complete table
   } catch (const std::exception& e) {
     std::fprintf(stderr, "extremes: error: %s\n", e.what());
     return 1;

@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
         }
         o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (o.interrupted) {
-          write_csv(rows, out / "speed_accuracy.csv");
+          write_csv(rows, out / "speed_accuracy.csv", false);
           std::fprintf(stderr, "speed_accuracy: interrupted; %zu finished rows kept in %s\n", rows.size(),
                        (out / "speed_accuracy.csv").c_str());
           return 130;
@@ -156,9 +156,10 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "    %.1f s, %zu steps, A/A0 %.5f, P/P0 %.5f, R/R0 %.5f, solidity %.5f%s\n",
                        o.wall_s, o.steps, o.a, o.p, o.r, o.solidity, o.converged ? "" : " (NOT converged)");
         rows.push_back({case_name, pt, o});
-        write_csv(rows, out / "speed_accuracy.csv");
+        write_csv(rows, out / "speed_accuracy.csv", false);
       }
     }
+    write_csv(rows, out / "speed_accuracy.csv", true);
     std::fprintf(stderr, "speed_accuracy: wrote %s\n", (out / "speed_accuracy.csv").c_str());
     turgor_examples::draw_figures("speed_accuracy", "plot_speed_accuracy.py", out);
     return all_converged ? 0 : 2;

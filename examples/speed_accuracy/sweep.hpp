@@ -230,7 +230,10 @@ struct Row {
   Outcome outcome;
 };
 
-void write_csv(const std::vector<Row>& rows, const fs::path& path) {
+/// Writes the rows as DIR/speed_accuracy.csv: a complete sweep's table always, a partial one
+/// (`complete` false: a sweep still going or interrupted) only when the file there does not
+/// hold more rows (io::CsvTable::write_unless_shorter).
+inline void write_csv(const std::vector<Row>& rows, const fs::path& path, bool complete) {
   turgor::io::CsvTable table({"case", "setting", "value", "wall_s", "steps", "A_A0", "P_P0", "R_R0",
                               "solidity", "err_A", "err_P", "err_R", "err_solidity", "converged",
                               "wall_particles", "outcome"});
@@ -256,7 +259,8 @@ void write_csv(const std::vector<Row>& rows, const fs::path& path) {
                    err(o.solidity, ref ? ref->outcome.solidity : 0.0), o.converged,
                    r.point.config.wall_particles, outcome});
   }
-  table.write(path);
+  if (complete) table.write(path);
+  else (void)table.write_unless_shorter(path);
 }
 
 }  // namespace speed_accuracy

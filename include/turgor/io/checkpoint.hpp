@@ -16,8 +16,7 @@
 ///    checksum against the payload (a flipped byte anywhere in the payload);
 ///  - every field's name and type code, and every length against the bytes left, so a file
 ///    of the wrong kind or policies is refused naming the field and what was found.
-/// A checkpoint that passes all of these is the bytes that were written: a loaded object is
-/// never a silently wrong state.
+/// A checkpoint that passes them all is the bytes that were written, never a wrong state.
 ///
 /// What is stored: every primary parameter, the drying state, the fresh reference, every
 /// particle field (positions, velocities, accelerations, densities and their rates, masses and
@@ -343,8 +342,7 @@ template <class T>
                      std::to_string(left));
   if (size < left) refuse(path, std::to_string(left - size) + " unexpected bytes after the payload");
   const std::string_view payload = bytes.substr(at);
-  const std::uint64_t found = fnv1a64(payload);
-  if (found != checksum) {
+  if (const std::uint64_t found = fnv1a64(payload); found != checksum) {
     std::ostringstream msg;
     msg << std::hex << "corrupt: the payload's checksum is 0x" << found << ", the file records 0x" << checksum
         << " (FNV-1a 64 over " << std::dec << size << " bytes)";
