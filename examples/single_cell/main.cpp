@@ -22,8 +22,7 @@
 
 namespace {
 
-/// The built-in defaults: the apple cell at 96 wall particles, fixed-mass drying to
-/// X/X0 = 0.8, 0.6, 0.4, 0.3. A scene file and the command line change them.
+/// The built-in defaults (apple, 96 wall particles, fixed mass); a scene file and options change them.
 turgor::scene::Scene default_scene() {
   turgor::scene::Scene s;
   s.material = "apple";
@@ -144,15 +143,10 @@ int main(int argc, char** argv) {
     if (o_contraction->count() > 0) scene.cell.contraction_ratio = contraction_ratio;
     if (o_steps->count() > 0) scene.relaxation.max_steps = static_cast<std::int64_t>(max_steps);
     sc::validate(scene, scene_file.empty() ? "command line" : scene_file + " and the command line");
-  } catch (const turgor::Error& e) {
-    std::fprintf(stderr, "single_cell: error: %s\n", e.what());
-    return 1;
-  }
-  if (print_scene) {
-    std::fputs(sc::to_toml(scene).c_str(), stdout);
-    return 0;
-  }
-  try {
+    if (print_scene) {
+      std::fputs(sc::to_toml(scene).c_str(), stdout);
+      return 0;
+    }
     if (scene.method == sc::Method::osmotic) return run(turgor::OsmoticDrying{}, scene);
     return run(turgor::FixedMassDrying{}, scene);
   } catch (const std::exception& e) {  // turgor::Error among them

@@ -1,20 +1,8 @@
 // speed_accuracy: what each numerical setting costs and what it buys.
 //
-// Two cases, the apple single cell and the 23-cell apple tissue (uniform drying, osmotic),
-// relaxed fresh and then dried to X/X0 = 0.3. Around a baseline (the study's defaults at the
-// case's base resolution) one setting changes at a time:
-//   resolution      wall particles per cell: base / 2 (if >= 24), base, 2 base (fluid by the
-//                   lattice rule)
-//   kernel          quartic (baseline), cubic_spline, wendland_c2
-//   dt_factor       the factor on the stable step (the CFL-type factor on every dt limit): 1, 0.5
-//   K               the fluid's compression modulus: x0.5, x1, x2
-//   tolerance       both convergence tolerances (area drift, KE): x10, x1, x0.1
-//   kinetic_damping on (10, dried states, the study's default) / off
-//   continuation    on (through 0.8, 0.6, 0.4 to 0.3, as the study) / off (straight to 0.3)
-//   wall_inertia    x1 (baseline) / x4 (the wall-mass-scaling lever)
-// Every row is measured against one reference run per case: finest resolution, smallest
-// dt_factor, largest K, tightest tolerance, quartic kernel, every lever off (the tissue's
-// keeps continuation and kinetic damping: see sweep()).
+// Two cases, the apple single cell and the 23-cell apple tissue, relaxed fresh and dried to
+// X/X0 = 0.3; around a baseline one setting changes at a time, and every row is measured
+// against one reference run per case (the settings and the reference: sweep.hpp).
 //
 // Writes DIR/speed_accuracy.csv (one row per case x setting, rewritten after each run) and,
 // through scripts/plot_speed_accuracy.py (matplotlib), DIR/pareto.png.
@@ -30,7 +18,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <sstream>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -41,18 +28,6 @@
 
 namespace fs = std::filesystem;
 using namespace speed_accuracy;
-
-namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"What each numerical setting costs and buys: apple cell and 23-cell tissue at X/X0 = 0.3"};

@@ -3,6 +3,22 @@
 // setting on the apple cell or the 23-cell tissue over the drying protocol
 // (turgor/protocol/series.hpp: fresh, then X/X0 = 0.8, 0.6, 0.4, 0.3 or straight to 0.3), and
 // the table of the runs (write_csv). main.cpp holds the options and the loop.
+//
+// Two cases, the apple single cell and the 23-cell apple tissue (uniform drying, osmotic),
+// relaxed fresh and then dried to X/X0 = 0.3. Around a baseline (the study's defaults at the
+// case's base resolution) one setting changes at a time:
+//   resolution      wall particles per cell: base / 2 (if >= 24), base, 2 base (fluid by the
+//                   lattice rule)
+//   kernel          quartic (baseline), cubic_spline, wendland_c2
+//   dt_factor       the factor on the stable step (the CFL-type factor on every dt limit): 1, 0.5
+//   K               the fluid's compression modulus: x0.5, x1, x2
+//   tolerance       both convergence tolerances (area drift, KE): x10, x1, x0.1
+//   kinetic_damping on (10, dried states, the study's default) / off
+//   continuation    on (through 0.8, 0.6, 0.4 to 0.3, as the study) / off (straight to 0.3)
+//   wall_inertia    x1 (baseline) / x4 (the wall-mass-scaling lever)
+// Every row is measured against one reference run per case: finest resolution, smallest
+// dt_factor, largest K, tightest tolerance, quartic kernel, every lever off (the tissue's
+// keeps continuation and kinetic damping: see sweep() below).
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -10,6 +26,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -261,6 +278,15 @@ inline void write_csv(const std::vector<Row>& rows, const fs::path& path, bool c
   }
   if (complete) table.write(path);
   else (void)table.write_unless_shorter(path);
+}
+
+/// The comma-separated items of `s`, empty ones dropped.
+inline std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 }  // namespace speed_accuracy
