@@ -2,7 +2,7 @@
 /// \file
 /// Primary parameters of one cell (SI units) and the numerics derived from them.
 ///
-/// Two layers (DESIGN.md §3): `CellParameters` holds what a researcher sets - sizes, moduli,
+/// Two layers (docs/model.md §7): `CellParameters` holds what a researcher sets - sizes, moduli,
 /// turgor, permeability, contact strengths as dimensionless multiples of physical scales - and
 /// `DerivedNumerics` what follows from them for a given resolution (spacing, masses, h0, gamma,
 /// k_wc, f0, k_b). A 20 um and a 500 um cell are then the same scene at another size, not a
@@ -32,7 +32,7 @@ struct CellParameters {
   double wall_density = 1000.0;     ///< wall material density [kg m^-3] (sets wall inertia only)
   double damping_ratio = 0.5;       ///< gamma as a fraction of the critical damping 2 sqrt(k m)
   /// Relaxation lever: multiplies the wall particle mass (and gamma with it, as sqrt). The wall
-  /// sets dt (trial-cell.md §3) and inertia does not move an equilibrium, so a scale s > 1
+  /// sets dt (docs/model.md §7) and inertia does not move an equilibrium, so a scale s > 1
   /// raises the wall's stable step by sqrt(s), same end state (tests/cell/levers_physics.cpp).
   double wall_inertia_scale = 1.0;
   double bending_scale = 1.0;       ///< k_b as a multiple of the beam value E Z0 T0^3/(6 L0), E = 3G

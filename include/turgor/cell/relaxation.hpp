@@ -9,10 +9,12 @@
 ///    E_ref = |P_T0| A_hex Z0 (the fresh turgor times the initial cell volume), which stays
 ///    positive when a dried state's turgor is zero.
 /// Pressure alone is not a criterion: a stiff fluid keeps P close to P_T while mass is still
-/// flowing (docs/model.md §6). Reaching `max_steps` first throws ConvergenceError with both
-/// residuals (docs/model.md §5.9); a stop request (std::stop_token) is honoured between steps and
-/// returns with `stopped` set. A non-finite kinetic energy throws InstabilityError naming the
-/// step. Progress goes to an optional observer; the library never prints.
+/// flowing. The report's `status` is the one outcome of a relaxation that ran: `converged`,
+/// `step_cap` (max_steps reached first: not an error, the report carries both residuals and
+/// `outcome_message` words them) or `stopped` (a std::stop_token request, honoured between
+/// steps). A state that cannot be continued - a non-finite kinetic energy, a guard that stops
+/// the run - throws InstabilityError naming the step. Progress goes to an optional observer;
+/// the library never prints.
 ///
 /// Kinetic damping (Cundall's dynamic relaxation; off unless `kinetic_damping_interval` > 0):
 /// every `kinetic_damping_interval` steps the kinetic energy is sampled, and when it has fallen
@@ -52,16 +54,16 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
-#include <span>
 #include <sstream>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "turgor/cell/time_step.hpp"
-#include "turgor/geometry/polygon.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/core/error.hpp"
+#include "turgor/protocol/guards.hpp"
 
 namespace turgor {
 
@@ -102,9 +104,25 @@ struct RelaxationSettings {
   std::function<void(const RelaxationProgress&)> observer;  ///< called at every check
 };
 
+/// How a relaxation ended (file comment).
+enum class RelaxationStatus {
+  converged,  ///< both criteria met
+  step_cap,   ///< max_steps reached first; the report holds the residuals at the cap
+  stopped,    ///< a stop request ended it between steps
+};
+
+[[nodiscard]] constexpr std::string_view name(RelaxationStatus s) noexcept {
+  switch (s) {
+    case RelaxationStatus::converged: return "converged";
+    case RelaxationStatus::step_cap: return "step_cap";
+    case RelaxationStatus::stopped: return "stopped";
+  }
+  return "?";
+}
+
 struct RelaxationReport {
-  bool converged = false;
-  bool stopped = false;
+  RelaxationStatus status = RelaxationStatus::step_cap;  ///< the outcome
+  [[nodiscard]] bool converged() const noexcept { return status == RelaxationStatus::converged; }
   std::size_t steps = 0;
   double time = 0.0;          ///< simulated time [s]
   double dt = 0.0;            ///< last step [s]
@@ -144,136 +162,6 @@ inline void validate(const RelaxationSettings& s) {
   }
 }
 
-/// A type with cells() (a Tissue); a single cell is guarded as itself.
-template <class T>
-concept HasCells = requires(const T& t) { t.cells(); };
-
-/// Calls f(index, cell) for every cell of `system` (the system itself when it is one cell).
-template <class CellT, class F>
-void for_each_guarded_cell(const CellT& system, F&& f) {
-  if constexpr (HasCells<CellT>) {
-    std::size_t i = 0;
-    for (const auto& c : system.cells()) f(i++, c);
-  } else {
-    f(std::size_t{0}, system);
-  }
-}
-
-/// "cell 3 " in a tissue, nothing for a single cell.
-template <class CellT>
-[[nodiscard]] std::string guard_cell_name(std::size_t index) {
-  if constexpr (HasCells<CellT>) return "cell " + std::to_string(index) + " ";
-  else return {};
-}
-
-/// The guard's InstabilityError: step, where, quantity, value, bound.
-[[noreturn]] inline void throw_guard(std::size_t step, double dt, const std::string& where,
-                                     const std::string& quantity, double value,
-                                     const std::string& bound, const std::string& advice) {
-  std::ostringstream msg;
-  msg.precision(6);
-  msg << "turgor: guard stopped the relaxation at step " << step << " (dt = " << dt
-      << " s): " << where << quantity << " = " << value << " (allowed: " << bound << "); "
-      << advice;
-  throw InstabilityError(msg.str());
-}
-
-/// Non-finite guard: throws naming the first non-finite particle quantity of any cell.
-template <class CellT>
-void guard_finite(const CellT& system, std::size_t step, double dt) {
-  const auto bad = [](const Vec2& v) { return !std::isfinite(v.x()) || !std::isfinite(v.y()); };
-  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
-    const auto where = [&](const char* kind, std::size_t i) {
-      return guard_cell_name<CellT>(ci) + kind + " particle " + std::to_string(i) + " ";
-    };
-    const auto& w = c.wall();
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (bad(w.position[k]))
-        throw_guard(step, dt, where("wall", k), "position x", w.position[k].x(), "finite", "the state is lost");
-      if (bad(w.velocity[k]))
-        throw_guard(step, dt, where("wall", k), "speed", w.velocity[k].norm(), "finite", "the state is lost");
-    }
-    const auto& f = c.fluid();
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      if (bad(f.position[i]))
-        throw_guard(step, dt, where("fluid", i), "position x", f.position[i].x(), "finite", "the state is lost");
-      if (bad(f.velocity[i]))
-        throw_guard(step, dt, where("fluid", i), "speed", f.velocity[i].norm(), "finite", "the state is lost");
-      if (!std::isfinite(f.density[i]))
-        throw_guard(step, dt, where("fluid", i), "density [kg/m^3]", f.density[i], "finite", "the state is lost");
-      if (!std::isfinite(f.mass[i]))
-        throw_guard(step, dt, where("fluid", i), "mass [kg]", f.mass[i], "finite", "the state is lost");
-    }
-  });
-}
-
-/// An InstabilityError raised inside a step (the cell's own non-finite check, a neighbour
-/// search refusing a NaN position) rethrown with the relaxation step and dt, and with the first
-/// non-finite particle quantity named where there is one.
-template <class CellT>
-[[noreturn]] void rethrow_with_step(const CellT& system, std::size_t step, double dt,
-                                    const InstabilityError& e) {
-  try {
-    guard_finite(system, step, dt);
-  } catch (const InstabilityError& named) {
-    throw InstabilityError(std::string(named.what()) + " [raised in the step as: " + e.what() + "]");
-  }
-  std::ostringstream msg;
-  msg.precision(6);
-  msg << "turgor: relaxation failed at step " << step << " (dt = " << dt << " s): " << e.what();
-  throw InstabilityError(msg.str());
-}
-
-/// Density guard: throws naming the particle with the largest |rho/rho0 - 1| above `bound`;
-/// returns the largest error of any cell.
-template <class CellT>
-double guard_density(const CellT& system, std::size_t step, double dt, double bound) {
-  double largest = 0.0;
-  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
-    const double rho0 = c.equation_of_state().reference_density();
-    const auto& f = c.fluid();
-    double worst = 0.0;
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const double e = std::abs(f.density[i] / rho0 - 1.0);
-      if (e > worst) {
-        worst = e;
-        at = i;
-      }
-    }
-    if (worst > bound) {
-      std::ostringstream range;
-      range << "[0, " << bound << "], max_density_error";
-      throw_guard(step, dt, guard_cell_name<CellT>(ci) + "fluid particle " + std::to_string(at) + " ",
-                  "density error |rho/rho0 - 1|", worst, range.str(),
-                  "the fluid is compressed past the weakly compressible range: check K, the wall "
-                  "stiffness and the state");
-    }
-    largest = std::max(largest, worst);
-  });
-  return largest;
-}
-
-/// Escape guard: throws naming the first fluid particle outside its own wall polygon.
-template <class CellT>
-void guard_escape(const CellT& system, std::size_t step, double dt) {
-  for_each_guarded_cell(system, [&](std::size_t ci, const auto& c) {
-    const std::span<const Vec2> poly(c.wall().position);
-    const auto& f = c.fluid();
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      if (!geometry::contains(poly, f.position[i])) {
-        std::ostringstream q;
-        q.precision(6);
-        q << "at (" << f.position[i].x() << ", " << f.position[i].y()
-          << ") m is outside its wall polygon; escaped fluid particles in the cell";
-        throw_guard(step, dt, guard_cell_name<CellT>(ci) + "fluid particle " + std::to_string(i) + " ",
-                    q.str(), static_cast<double>(c.escaped_fluid_count()), "0",
-                    "a fluid particle left its wall polygon: reduce dt_factor or strengthen the "
-                    "fluid-wall contact");
-      }
-    }
-  });
-}
 }  // namespace detail
 
 /// Reference energy E_ref = |P_T0| A_hex Z0 [J] of a cell.
@@ -299,7 +187,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   double ke_guard_last = 0.0;   // KE/E_ref at the previous guard check
   for (std::size_t n = 1; n <= s.max_steps; ++n) {
     if (stop.stop_requested()) {
-      r.stopped = true;
+      r.status = RelaxationStatus::stopped;
       break;
     }
     if (s.fixed_dt <= 0.0 && n % s.dt_update_interval == 0) {
@@ -379,21 +267,30 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     if (s.observer) s.observer(RelaxationProgress{n, r.time, dt, area, r.area_drift, ke, s.max_steps});
     if (full && n >= s.min_steps && r.area_drift < s.area_drift_tolerance &&
         ke < s.kinetic_energy_tolerance) {
-      r.converged = true;
+      r.status = RelaxationStatus::converged;
       break;
     }
   }
   r.dt = dt;
   r.limits = cell.time_step_limits();
-  if (!r.converged && !r.stopped) {
-    std::ostringstream msg;
-    msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps
-        << ": area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance
-        << "), kinetic energy " << r.kinetic_energy << " (tolerance "
-        << s.kinetic_energy_tolerance << ")";
-    throw ConvergenceError(msg.str(), r.steps, r.area_drift, r.kinetic_energy);
-  }
   return r;
+}
+
+/// The outcome of `r` (relaxed with settings `s`) in words, e.g. for a step cap "turgor:
+/// relaxation did not converge within max_steps = 3000: area drift 2e-3 (tolerance 1e-4),
+/// kinetic energy 4e-3 (tolerance 1e-6)".
+[[nodiscard]] inline std::string outcome_message(const RelaxationReport& r, const RelaxationSettings& s) {
+  std::ostringstream msg;
+  switch (r.status) {
+    case RelaxationStatus::converged: msg << "turgor: relaxation converged after " << r.steps << " steps"; break;
+    case RelaxationStatus::stopped: msg << "turgor: relaxation stopped on request after " << r.steps << " steps"; break;
+    case RelaxationStatus::step_cap:
+      msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps << ": area drift "
+          << r.area_drift << " (tolerance " << s.area_drift_tolerance << "), kinetic energy " << r.kinetic_energy
+          << " (tolerance " << s.kinetic_energy_tolerance << ")";
+      break;
+  }
+  return msg.str();
 }
 
 }  // namespace turgor
