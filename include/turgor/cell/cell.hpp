@@ -165,15 +165,7 @@ class BasicCell {
 
   /// Imposes a drying state (validated). Recomputes rates.
   void set_state(const CellState& s) {
-    detail::require_in_half_open("X/X0", s.x_over_x0, 0.0, 1.0);
-    if (!std::isfinite(s.turgor)) throw ParameterError("turgor P_T [Pa]", s.turgor, "finite");
-    if (!(s.osmotic_potential <= 0.0))
-      throw ParameterError("osmotic potential Pi [Pa]", s.osmotic_potential, "(-inf, 0]");
-    detail::require_non_negative("permeability L_p [m/(Pa s)]", s.permeability);
-    detail::require_non_negative("attraction_strength_ratio", s.attraction_strength_ratio);
-    if (!(s.attraction_cutoff_ratio > 1.0))
-      throw ParameterError("attraction_cutoff_ratio (rc/r0)", s.attraction_cutoff_ratio,
-                           "(1, inf)");
+    s.validate();  // every value by name, value and range (state_fields)
     state_ = s;
     compute_rates();
   }

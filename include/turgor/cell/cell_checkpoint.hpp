@@ -12,12 +12,7 @@ namespace turgor {
 template <CellPolicies Policies>
 template <class Archive>
 void BasicCell<Policies>::visit_state(Archive& ar) {
-  ar("state.x_over_x0", state_.x_over_x0);
-  ar("state.turgor", state_.turgor);
-  ar("state.osmotic_potential", state_.osmotic_potential);
-  ar("state.permeability", state_.permeability);
-  ar("state.attraction_strength_ratio", state_.attraction_strength_ratio);
-  ar("state.attraction_cutoff_ratio", state_.attraction_cutoff_ratio);
+  visit_fields(ar, state_);  // "state.<name>", in state_fields order
   ar("fresh.segment_lengths", fresh_.segment_lengths);
   ar("fresh.fluid_mass", fresh_.fluid_mass);
   ar("fresh.wall_particle_mass", fresh_.wall_particle_mass);

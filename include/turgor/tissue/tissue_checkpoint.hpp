@@ -13,10 +13,7 @@ namespace turgor {
 template <CellPolicies Policies, TissuePolicies TP>
 template <class Archive>
 void BasicTissue<Policies, TP>::visit_header(Archive& ar, TissueParameters& tp, TissueLayout& layout) {
-  ar("tissue.pectin_thickness", tp.pectin_thickness);
-  ar("tissue.pectin_stiffness_ratio", tp.pectin_stiffness_ratio);
-  ar("tissue.contact_strength_ratio", tp.contact_strength_ratio);
-  ar("tissue.pectin_damping_ratio", tp.pectin_damping_ratio);
+  visit_fields(ar, tp);  // "tissue.<name>", in tissue_fields order
   ar("layout.pitch", layout.pitch);
   std::vector<int> rows, columns;
   for (const LatticePosition& q : layout.positions) {
