@@ -91,3 +91,17 @@ TEST_CASE("dropping the bending term removes exactly the A.7 forces from the wal
   for (std::size_t i = 0; i < full.fluid().size(); ++i)
     CHECK(full.fluid().acceleration[i] == bare.fluid().acceleration[i]);
 }
+
+TEST_CASE("the neighbour search's settings are set at run time, and the skin does not change the trajectory") {
+  const turgor::CellParameters p = turgor::materials::apple(24);
+  turgor::Cell a(p);
+  turgor::Cell b(p, turgor::Vec2::Zero(), turgor::VerletList(0.6));
+  const double dt = a.time_step_limits().stable();
+  for (int i = 0; i < 300; ++i) {
+    a.step(dt);
+    b.step(dt);
+  }
+  CHECK(a.neighbors().rebuilds() > b.neighbors().rebuilds());  // the wider skin rebuilds less
+  CHECK(a.fluid().position == b.fluid().position);              // pairs in brute-force order
+  CHECK_THROWS_AS(turgor::VerletList(-0.1), turgor::ParameterError);
+}

@@ -46,11 +46,13 @@ class BasicTissue {
 
   /// Builds every cell of `layout` as the initial hexagon of `cell` at its lattice centre.
   /// The layout's pitch must leave the gap g (build it with lattice_pitch(perimeter, g)).
-  BasicTissue(const CellParameters& cell, const TissueLayout& layout, const TissueParameters& tp = {})
+  /// `search` is every cell's neighbour search with its run-time settings (copied per cell).
+  BasicTissue(const CellParameters& cell, const TissueLayout& layout, const TissueParameters& tp = {},
+              const typename Policies::neighbor_search& search = {})
       : params_(cell), tissue_(tp), layout_(layout) {
     tp.validate();
     cells_.reserve(layout.centres.size());
-    for (const Vec2& c : layout.centres) cells_.emplace_back(cell, c);
+    for (const Vec2& c : layout.centres) cells_.emplace_back(cell, c, search);
     bonds_ = pectin_bonds(layout, cell.hexagon_perimeter, cell.wall_particles, tp.pectin_thickness);
     const DerivedNumerics& d = cells_.front().numerics();
     pectin_stiffness_ = tp.pectin_stiffness_ratio * d.wall_stiffness;
