@@ -24,6 +24,7 @@ struct FreshLengthSpring {
   double tension(double len, std::size_t k) const noexcept {  // the AxialBondTerm role
     return fresh_length ? stiffness * (len - fresh_length[k]) : 0.0;
   }
+  double axial_stiffness() const noexcept { return fresh_length ? stiffness : 0.0; }  // for the time step
 };
 
 struct StiffWallModel : turgor::DefaultCellPolicies {

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Forward declarations of the model types and their default policy bundles: include this
-/// where a type is only named (a function signature, a member pointer) to avoid the loops.
+/// The model types declared, with their default policy bundles defined: the cell's
+/// (cell/policies.hpp, included) and the tissue's (`DefaultTissuePolicies`, checked by the
+/// `TissuePolicies` concept). Include this where a type is only named, to avoid the loops.
 #include "turgor/cell/policies.hpp"
 #include "turgor/terms/cell_contact.hpp"
 #include "turgor/terms/pectin.hpp"

@@ -105,3 +105,35 @@ TEST_CASE("the neighbour search's settings are set at run time, and the skin doe
   CHECK(a.fluid().position == b.fluid().position);              // pairs in brute-force order
   CHECK_THROWS_AS(turgor::VerletList(-0.1), turgor::ParameterError);
 }
+
+namespace {
+struct WrongSignature {  // a bond term whose tension misses the bond index: no role
+  using acts_on = turgor::acts_on::WallBond;
+  static WrongSignature make(const turgor::CellTermContext&) { return {}; }
+  double tension(double len) const noexcept { return len; }
+};
+struct BadRole : turgor::DefaultCellPolicies {
+  using bond_terms = turgor::TermList<turgor::WallSpring, WrongSignature>;
+};
+struct StiffSpring {
+  using acts_on = turgor::acts_on::WallBond;
+  double k;
+  static StiffSpring make(const turgor::CellTermContext& c) { return {100.0 * c.numerics.wall_stiffness}; }
+  double tension(double, std::size_t) const noexcept { return 0.0; }
+  double axial_stiffness() const noexcept { return k; }
+};
+struct WithStiffSpring : turgor::DefaultCellPolicies {
+  using bond_terms = turgor::TermList<turgor::WallSpring, turgor::WallContraction, turgor::WallDashpot, StiffSpring>;
+};
+}  // namespace
+static_assert(!turgor::CellPolicies<BadRole>);
+static_assert(turgor::CellPolicies<WithStiffSpring>);
+
+TEST_CASE("a bond term that states its stiffness shortens the wall-spring step limit") {
+  const turgor::CellParameters p = turgor::materials::apple(24);
+  const double plain = turgor::Cell(p).time_step_limits().wall_spring;
+  const double stiff = turgor::BasicCell<WithStiffSpring>(p).time_step_limits().wall_spring;
+  // k_max grows by 100 k_w (plus the spring's own ~k_w): the limit falls by about sqrt(101)
+  CHECK(stiff < plain / 9.0);
+  CHECK(stiff > plain / 11.0);
+}

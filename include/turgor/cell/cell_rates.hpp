@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 #include "turgor/cell/cell.hpp"
 
@@ -104,9 +105,12 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
     len_min = std::min(len_min, len);
     k_max = std::max(k_max, wall_law_.stiffness(len / numerics_.segment_length, numerics_.segment_length));
   }
-  if constexpr (has_term<typename Policies::bond_terms, WallContraction>) {
-    if (has_fresh_reference()) k_max += numerics_.contraction_stiffness;
-  }
+  // Every other bond term that states its axial stiffness (AxialStiffness) adds it; the
+  // Neo-Hookean spring's, which depends on the stretch, is the maximum over segments above.
+  for_each_term(make_terms<typename Policies::bond_terms>(term_context(wall_perimeter(), std::abs(polygon_area()))),
+                [&](const auto& term) {
+                  if constexpr (AxialStiffness<std::remove_cvref_t<decltype(term)>>) k_max += term.axial_stiffness();
+                });
   if constexpr (has_term<typename Policies::vertex_terms, WallBending>)
     k_max += 8.0 * numerics_.bending_stiffness / (len_min * len_min);
   t.wall_spring = TimeStepLimits::spring_factor * std::sqrt(wall_.mass / k_max);

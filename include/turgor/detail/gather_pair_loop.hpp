@@ -7,7 +7,8 @@
 /// parallel: the result is bitwise the same for any thread count. Every pair is evaluated
 /// twice (once from each side), unlike cell_pair_pass. All fluid particles have one mass m,
 /// taken out of the fluid sums. `finish(i, a_i, drho_star_i)` receives the particle's
-/// acceleration and 2-D density rate.
+/// acceleration and 2-D density rate; it runs inside the parallel loop, so it must write only
+/// particle i's data and must not throw.
 #include <cmath>
 #include <cstddef>
 #include <span>

@@ -141,6 +141,13 @@ concept AxialBondTerm = requires(const T& t, double len, std::size_t k) {
   { t.tension(len, k) } -> std::same_as<double>;
 };
 
+/// A bond term that states its axial stiffness [N/m] for the stable time step (the wall-spring
+/// limit of cell/time_step.hpp). A custom stiff bond term without it makes the step too long.
+template <class T>
+concept AxialStiffness = requires(const T& t) {
+  { t.axial_stiffness() } -> std::same_as<double>;
+};
+
 /// A bond term acting on the relative velocity v_kj = v_k - v_j of bond `k`: force [N] on k.
 template <class T>
 concept VelocityBondTerm = requires(const T& t, const Vec2& v, std::size_t k) {

@@ -46,6 +46,8 @@ struct WallContraction {
     if (fresh_length == nullptr) return 0.0;
     return law.tension(len, fresh_length[k], x_over_x0);
   }
+  /// k_wc once the fresh state is recorded (before it the term exerts nothing).
+  [[nodiscard]] double axial_stiffness() const noexcept { return fresh_length == nullptr ? 0.0 : law.stiffness(); }
 };
 
 struct WallDashpot {

@@ -5,12 +5,14 @@
 /// Each cell keeps its own fluid and its own per-cell neighbour search: fluid only ever sees
 /// its own cell. Cells meet only through wall particles:
 ///   A.21  pectin: a linear spring F = -k_pectin (|x_km| - g_km) x_km/|x_km| between each pair
-///         of initially adjacent wall particles of two neighbouring cells (rest length g_km =
-///         their initial distance, the pectin layer thickness; see tissue/layout.hpp for the
-///         pairing rule);
+///         of initially adjacent wall particles of two neighbouring cells (tissue/layout.hpp
+///         pairs them), g_km their initial distance times the mean length scale of the two
+///         cells (terms/pectin.hpp);
 ///   A.22  contact: LJ repulsion (the A.6 law) between a wall particle and the wall segments
 ///         of other cells, found by one tissue-level neighbour search, with r0 = the pectin
-///         thickness g, so the fresh tissue (walls g apart) is not pre-stressed.
+///         thickness g times the same mean scale, so the fresh tissue (walls g apart) is not
+///         pre-stressed (terms/cell_contact.hpp).
+/// The terms come from the second bundle, `TissuePolicies` (turgor/fwd.hpp).
 /// The tissue is a KickDriftSystem: the integrator sequences it like a single cell.
 #include <algorithm>
 #include <cmath>
@@ -41,7 +43,9 @@ template <CellPolicies Policies, TissuePolicies TP>
 class BasicTissue {
  public:
   using CellType = BasicCell<Policies>;
-  using policies = Policies;
+  /// Both bundles: a checkpoint records this type, so a tissue of other terms refuses it.
+  using policies = std::pair<Policies, TP>;
+  using cell_policies = Policies;
   using Integrator = typename Policies::integrator;
 
   /// Builds every cell of `layout` as the initial hexagon of `cell` at its lattice centre.
