@@ -30,21 +30,36 @@ TEST_CASE("A.10: the pressure pair term is antisymmetric and 1/Z-scaled") {
   CHECK(turgor::sph::pressure_factor(2e5, 1000.0, 1.5e5, 1001.0, 2e-4) == turgor::test::approx(0.5 * s));
 }
 
-TEST_CASE("A.10 on a uniform lattice: an interior particle at uniform pressure feels no net force") {
-  const double dx = 5e-6, h = 1.3 * dx, rho = 1000.0, p = 2e5, z = 1e-4;
+TEST_CASE("A.10 on a uniform lattice: a linear pressure field gives a = -grad P / rho") {
+  // The symmetric pair sum approximates the gradient: sum_j m_j (P_i + P_j)/rho^2 (1/Z) grad W
+  // -> grad P / rho (the P_i part cancels by symmetry, the P_j part is the SPH gradient, and Z
+  // cancels against m = rho dx^2 Z). A wrong sign, a lost P_j or a wrong 1/Z fails it. A
+  // uniform field is the special case grad P = 0.
+  const double dx = 5e-6, h = 1.3 * dx, rho = 1000.0, p0 = 2e5, z = 1e-4;
+  const Vec2 g(3e9, -1e9);  // grad P [Pa/m]
   const double m = rho * dx * dx * z;
   const turgor::QuarticKernel w{};
-  Vec2 a = Vec2::Zero();
-  double scale = 0.0;
   const auto pts = lattice(4, dx);
+  const auto pressure = [&](const Vec2& x) { return p0 + g.dot(x - pts[0]); };
+  Vec2 a = Vec2::Zero();
+  Vec2 a_uniform = Vec2::Zero();
+  Vec2 mg = Vec2::Zero();  // the lattice's own first moment applied to g: dx^2 sum (g.x_ji) grad W
+  double scale = 0.0;
   for (std::size_t j = 1; j < pts.size(); ++j) {
     const Vec2 x = pts[0] - pts[j];
     const Vec2 grad = w.gradient(x, x.norm(), h);
-    const Vec2 term = m * turgor::sph::pressure_factor(p, rho, p, rho, z) * grad;
-    a += term;
+    a += m * turgor::sph::pressure_factor(pressure(pts[0]), rho, pressure(pts[j]), rho, z) * grad;
+    mg += dx * dx * g.dot(pts[j] - pts[0]) * grad;
+    const Vec2 term = m * turgor::sph::pressure_factor(p0, rho, p0, rho, z) * grad;
+    a_uniform += term;
     scale += term.norm();
   }
-  CHECK(a.norm() < 1e-12 * scale);
+  MESSAGE("lattice gradient " << a.transpose() << ", -grad P / rho " << (-g / rho).transpose());
+  // Exact on the lattice: a = -(1/rho) M g, M the lattice's first kernel moment.
+  CHECK((a + mg / rho).norm() < 1e-9 * a.norm());
+  // M is the identity up to the quartic kernel's lattice sum error at h = 1.3 dx (2.3 %).
+  CHECK((mg - g).norm() < 0.03 * g.norm());
+  CHECK(a_uniform.norm() < 1e-12 * scale);
 }
 
 TEST_CASE("A.15 on a uniform lattice: a uniform dilation v = e x gives d rho*/dt -> -2 e rho*") {

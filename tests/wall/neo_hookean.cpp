@@ -24,7 +24,9 @@ TEST_CASE("A.2: no force at lambda = 1, tension when stretched, compression when
 TEST_CASE("f(1.10) = 0.358 with alpha from A.3 (0.479 with alpha = 1)") {
   const turgor::NeoHookeanWall w(1.0, 1.0, 1.0);
   CHECK(w.strain_function(1.1) == turgor::test::approx(0.358).epsilon(2e-3));
-  CHECK(1.1 - 1.0 / std::pow(1.1, 5) == turgor::test::approx(0.479).epsilon(2e-3));
+  // beta = 1 makes alpha = 1 in A.3, and the law must then give the plain 1.1 - 1.1^-5
+  const turgor::NeoHookeanWall plain(1.0, 1.0, 1.0, 1.0);
+  CHECK(plain.strain_function(1.1) == turgor::test::approx(0.479).epsilon(2e-3));
   CHECK(w.tension(1.1) == turgor::test::approx(w.strain_function(1.1)));
 }
 

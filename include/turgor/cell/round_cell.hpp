@@ -15,8 +15,6 @@
 
 #include "turgor/cell/parameters.hpp"
 #include "turgor/core/error.hpp"
-#include "turgor/wall/contraction.hpp"
-#include "turgor/wall/neo_hookean.hpp"
 
 namespace turgor {
 
@@ -30,23 +28,30 @@ struct RoundCellState {
 [[nodiscard]] inline double solve_round_cell(const CellParameters& p, const RoundCellState& s,
                                              const std::function<double(double)>& height) {
   detail::require_positive("round-cell turgor P_T [Pa]", s.turgor);
-  const DerivedNumerics d = derive_numerics(p);
-  const NeoHookeanWall wall(p.shear_modulus, p.height, p.wall_thickness, p.beta);
-  const LinearContraction contraction(d.contraction_stiffness, p.contraction_ratio);
+  p.validate();
+  // A.2, A.3 and A.8 written out here from the parameters, not through NeoHookeanWall,
+  // LinearContraction or derive_numerics: the oracle must not share the code it checks.
   const double n = p.wall_particles;
+  const double l0 = p.hexagon_perimeter / n;           // undeformed segment length L0
+  const double k_wc = p.contraction_rigidity / l0;     // A.8 stiffness (docs/parameters.md)
+  const double beta = p.beta;
+  const auto spring = [&](double lambda) {             // A.2 with alpha^2 from A.3
+    const double alpha2 = 0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / std::pow(lambda, 6)));
+    return p.shear_modulus * p.height * p.wall_thickness * (lambda - 1.0 / (alpha2 * std::pow(lambda, 5)));
+  };
   const double chord = 2.0 * std::sin(pi / n);
   const auto residual = [&](double r) {
     const double len = chord * r;
-    const double lambda = len / d.segment_length;
-    double tension = wall.tension(lambda);
+    const double lambda = len / l0;
+    double tension = spring(lambda);
     if (s.fresh_segment_length > 0.0)
-      tension += contraction.tension(len, s.fresh_segment_length, s.x_over_x0);
+      tension += k_wc * (len - s.fresh_segment_length * (1.0 - p.contraction_ratio * (1.0 - s.x_over_x0)));
     return tension - s.turgor * r * height(lambda);
   };
   // The stable root: scanning up in R, the first place where tension - load turns from negative
   // (the load wins, the cell grows) to positive (the wall wins). A second, unstable root exists
   // at large R, where A.17 makes the load grow like R^2 while the tension grows like R.
-  const double lo = 0.2 * d.segment_length / chord, hi = 10.0 * d.segment_length / chord;
+  const double lo = 0.2 * l0 / chord, hi = 10.0 * l0 / chord;
   const int samples = 2000;
   double prev_r = lo, prev_f = residual(lo);
   for (int k = 1; k <= samples; ++k) {
