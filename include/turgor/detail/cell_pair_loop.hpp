@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "turgor/config.hpp"
@@ -43,6 +44,7 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
                     const WallPairTerms& wall_pair, CellPairOutputs out) {
   constexpr bool has_momentum = any_term<IsMomentumPairTerm, FluidPairTerms>;
   constexpr bool has_continuity = any_term<IsContinuityPairTerm, FluidPairTerms>;
+  constexpr bool has_exchange = any_term<IsDensityExchangePairTerm, FluidPairTerms>;
   constexpr bool has_fluid_wall = std::tuple_size_v<FluidWallTerms> > 0;
   constexpr bool has_wall_pair = std::tuple_size_v<WallPairTerms> > 0;
   const double support = Kernel::support_radius * smoothing_length;
@@ -77,6 +79,15 @@ void cell_pair_pass(Neighbors& neighbors, std::span<const Vec2> points, int n_fl
                                                          [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.density_rate(pair); });
         drho[ui] += m_j * c;
         drho[uj] += m_i * c;
+      }
+      if constexpr (has_exchange) {
+        for_each_term(fp, [&](const auto& t) TURGOR_ALWAYS_INLINE {
+          if constexpr (DensityExchangePairTerm<std::remove_cvref_t<decltype(t)>>) {
+            const DensityExchange e = t.density_exchange(pair);
+            drho[ui] += e.to_i;
+            drho[uj] += e.to_j;
+          }
+        });
       }
       return;
     }

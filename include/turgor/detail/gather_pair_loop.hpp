@@ -42,6 +42,7 @@ void gather_pair_pass(const GatherVerletList& list, std::span<const Vec2> points
     const Vec2 x_i = x[i];
     Vec2 sum_pair = Vec2::Zero();
     double sum_vg = 0.0;
+    double exchange = 0.0;  // density-exchange terms, masses included
     std::size_t k = 0;
     for (; k < row.size() && row[k] < nf; ++k) {
       const auto j = static_cast<std::size_t>(row[k]);
@@ -53,9 +54,13 @@ void gather_pair_pass(const GatherVerletList& list, std::span<const Vec2> points
       sum_pair += sum_terms<IsMomentumPairTerm>(fluid_pair, Vec2(Vec2::Zero()),
                                                 [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.acceleration(pair); });
       sum_vg += sum_terms<IsContinuityPairTerm>(fluid_pair, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.density_rate(pair); });
+      if constexpr (any_term<IsDensityExchangePairTerm, FluidPairTerms>)
+        exchange += sum_terms<IsDensityExchangePairTerm>(fluid_pair, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE {
+          return t.density_exchange(pair).to_i;
+        });
     }
     Vec2 a = mass * sum_pair;
-    const double d = mass * sum_vg;
+    const double d = mass * sum_vg + exchange;
     for (; k < row.size(); ++k) {
       const Vec2 x_ij = x_i - x[static_cast<std::size_t>(row[k])];
       const double r2 = x_ij.squaredNorm();

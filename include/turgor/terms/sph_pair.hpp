@@ -7,7 +7,8 @@
 /// (KernelGradientFactor), and hands every fluid-pair term the same view. A *momentum* term
 /// returns the pair's acceleration factor: a_i += m_j value and a_j -= m_i value, so momentum
 /// is conserved. A *continuity* term returns the rate of the 2-D density: d rho*_i/dt +=
-/// m_j value and d rho*_j/dt += m_i value.
+/// m_j value and d rho*_j/dt += m_i value. A *density-exchange* term returns both particles'
+/// density rates itself (DensityExchange).
 #include <concepts>
 #include <cstddef>
 #include <type_traits>
@@ -34,9 +35,24 @@ concept ContinuityPairTerm = TermOn<T, acts_on::FluidPair> && requires(const T& 
   { t.density_rate(p) } -> std::same_as<double>;
 };
 
+/// What a density-exchange term adds to the 2-D density rates of the pair's two particles.
+struct DensityExchange {
+  double to_i;
+  double to_j;
+};
+
+/// A term that moves density between the pair (e.g. DensityDiffusion): d rho*_i/dt += to_i,
+/// d rho*_j/dt += to_j, with the masses already in the values.
+template <class T>
+concept DensityExchangePairTerm = TermOn<T, acts_on::FluidPair> && requires(const T& t, const SphPair& p) {
+  { t.density_exchange(p) } -> std::same_as<DensityExchange>;
+};
+
 template <class T>
 struct IsMomentumPairTerm : std::bool_constant<MomentumPairTerm<T>> {};
 template <class T>
 struct IsContinuityPairTerm : std::bool_constant<ContinuityPairTerm<T>> {};
+template <class T>
+struct IsDensityExchangePairTerm : std::bool_constant<DensityExchangePairTerm<T>> {};
 
 }  // namespace turgor
