@@ -26,7 +26,7 @@ struct MisplacedTerm : turgor::DefaultCellPolicies {
   using vertex_terms = turgor::TermList<turgor::WallSpring>;
 };
 struct NoBending : turgor::DefaultCellPolicies {
-  using vertex_terms = turgor::TermList<>;
+  using vertex_terms = turgor::TermList<turgor::AmbientLoad>;  // the default's list less WallBending
 };
 
 }  // namespace

@@ -2,11 +2,12 @@
 /// \file
 /// Tait-type equation of state of the cell fluid (paper Eq. A.13):
 ///
-///   P_i = P_T + K [ (rho_i / rho_0)^7 - 1 ]
+///   P_i = P_ref + K [ (rho_i / rho_0)^7 - 1 ],   P_ref = P_amb + P_T
 ///
-/// P_i pressure of fluid particle i [Pa], P_T the state's turgor [Pa], K the fluid compression
+/// P_i absolute pressure of fluid particle i [Pa], P_T the state's turgor [Pa], P_amb the
+/// ambient pressure of the surroundings [Pa] (0 in the paper's A.13; docs/model.md §3.4), K the fluid compression
 /// modulus [Pa], rho_i the particle's (3-D) density [kg m^-3], rho_0 the reference density
-/// [kg m^-3]. The fluid is at pressure P_T when it is at its reference density; K only sets
+/// [kg m^-3]. The fluid is at pressure P_ref when it is at its reference density; K only sets
 /// how strongly density deviations are penalised (and the sound speed c = sqrt(dP/drho)).
 #include <cmath>
 
@@ -26,12 +27,12 @@ class TaitEquationOfState {
     detail::require_positive("fluid compression modulus K [Pa]", compression_modulus);
   }
 
-  /// Pressure [Pa] at density rho [kg m^-3] with turgor P_T [Pa] (A.13).
-  [[nodiscard]] double pressure(double rho, double turgor) const noexcept {
+  /// Pressure [Pa] at density rho [kg m^-3] with reference pressure P_ref = P_amb + P_T [Pa] (A.13).
+  [[nodiscard]] double pressure(double rho, double reference_pressure) const noexcept {
     const double r = rho / rho0_;
     const double r2 = r * r;
     const double r7 = r2 * r2 * r2 * r;
-    return turgor + k_ * (r7 - 1.0);
+    return reference_pressure + k_ * (r7 - 1.0);
   }
 
   /// Sound speed c = sqrt(dP/drho) = sqrt(7 K rho^6 / rho0^7) [m s^-1].
