@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   auto* o_states = app.add_option("--states", opt.states, "boundary X/X0 states in (0, 1] (1.0 is always computed)")
       ->delimiter(',')->check(CLI::Range(1e-9, 1.0));
   auto* o_method = app.add_option("--method", opt.method, "drying method")
-      ->check(CLI::IsMember({"osmotic", "fixed_mass"}))->capture_default_str();
+      ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
   auto* o_steps = app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))->capture_default_str();
   auto* o_kd = app.add_option("--kinetic-damping", opt.kinetic_damping,
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   sc::Scene scene;
   turgor::protocol::StudyPlan plan;
   try {
-    scene.method = sc::Method::osmotic;
+    scene.method = sc::Method::water_content;
     scene.output.directory = "study";
     scene.relaxation.kinetic_damping = static_cast<std::int64_t>(Options{}.kinetic_damping);
     scene.relaxation.max_steps = static_cast<std::int64_t>(Options{}.max_steps);
@@ -141,8 +141,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   try {
-    if (scene.method == sc::Method::osmotic) return run(plan, turgor::OsmoticDrying{}, scene.output.figures);
-    return run(plan, turgor::FixedMassDrying{}, scene.output.figures);
+    return sc::with_drying_method(scene, [&](const auto& m) { return run(plan, m, scene.output.figures); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "case_hardening_study: error: %s\n", e.what());
     return 1;

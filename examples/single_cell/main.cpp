@@ -22,11 +22,12 @@
 
 namespace {
 
-/// The built-in defaults (apple, 96 wall particles, fixed mass); a scene file and options change them.
+/// The built-in defaults (apple, 96 wall particles, the water-content reading); a scene file and
+/// options change them.
 turgor::scene::Scene default_scene() {
   turgor::scene::Scene s;
   s.material = "apple";
-  s.method = turgor::scene::Method::fixed_mass;
+  s.method = turgor::scene::Method::water_content;
   s.states = {1.0, 0.8, 0.6, 0.4, 0.3};
   s.output.directory = "single_cell_out";
   s.relaxation.max_steps = 400000;
@@ -34,10 +35,12 @@ turgor::scene::Scene default_scene() {
 }
 
 template <class Method>
-int run(const Method& method, const turgor::scene::Scene& scene) {
+int run(const Method& reading, const turgor::scene::Scene& scene) {
   namespace tp = turgor::protocol;
   const std::filesystem::path out = scene.output.directory;
-  turgor::Cell cell(turgor::scene::to_material(scene).cell);
+  const turgor::materials::Material material = turgor::scene::to_material(scene);
+  const Method method = turgor::materials::for_material(reading, material);
+  turgor::Cell cell(material.cell);
   std::filesystem::create_directories(out);
   turgor::io::write_atomically(out / "scene.toml", [&](std::ostream& o) { o << turgor::scene::to_toml(scene); });
   std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n", cell.fluid().size(),
@@ -71,7 +74,7 @@ int run(const Method& method, const turgor::scene::Scene& scene) {
     const double dt = o.converged() ? o.report.dt : cell.time_step_limits().stable();
     const std::string limiting(cell.time_step_limits().limiting());  // before L0' is set
     if (x == 1.0) cell.set_fresh_reference();
-    rows.push_back(tp::measure_cell_state(cell, x, o.steps, o.converged(), dt, o.seconds, cell.fresh().fluid_mass,
+    rows.push_back(tp::measure_cell_state(cell, x, o.steps, o.converged(), dt, o.seconds, method.mass_rule,
                                           limiting));
     turgor::io::write_vtp(out / ("single_cell_" + tp::state_tag(x) + ".vtp"), turgor::io::cell_poly_data(cell, x, true));
   };
@@ -111,7 +114,7 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene_file, "TOML scene file (docs/scene.md); the options below override it");
   app.add_flag("--print-scene", print_scene, "print the effective scene (defaults, file and options merged) and exit");
   CLI::Option* o_method = app.add_option("--method", method, "drying method")
-      ->check(CLI::IsMember({"osmotic", "fixed_mass"}))->capture_default_str();
+      ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
   CLI::Option* o_out = app.add_option("--out", out, "output directory")->capture_default_str();
   CLI::Option* o_nw = app.add_option("--wall-particles", wall_particles, "wall particles per cell (>= 12)")
       ->check(CLI::Range(12, 100000))->capture_default_str();
@@ -147,8 +150,7 @@ int main(int argc, char** argv) {
       std::fputs(sc::to_toml(scene).c_str(), stdout);
       return 0;
     }
-    if (scene.method == sc::Method::osmotic) return run(turgor::OsmoticDrying{}, scene);
-    return run(turgor::FixedMassDrying{}, scene);
+    return sc::with_drying_method(scene, [&](const auto& m) { return run(m, scene); });
   } catch (const std::exception& e) {  // turgor::Error among them
     std::fprintf(stderr, "single_cell: error: %s\n", e.what());
     return 1;

@@ -182,8 +182,9 @@ Outcome run_cell(const Config& c, std::size_t max_steps, std::stop_source& stop,
                  const Observer& observer) {
   Outcome out;
   turgor::BasicCell<Policies> cell(material_for(c).cell);
-  const auto fresh = dry(cell, c, max_steps, stop, observer, out, [](auto& s, double x) {
-    turgor::prepare_dried_state(s, x, turgor::OsmoticDrying{});
+  const auto reading = turgor::materials::for_material(turgor::WaterContentDrying{}, material_for(c));
+  const auto fresh = dry(cell, c, max_steps, stop, observer, out, [&](auto& s, double x) {
+    turgor::prepare_dried_state(s, x, reading);
   });
   if (!fresh) return out;
   const turgor::geometry::ShapeMetrics now = cell.shape();
@@ -204,7 +205,7 @@ Outcome run_tissue(const Config& c, std::size_t max_steps, std::stop_source& sto
   turgor::BasicTissue<Policies> t(m.cell, layout, m.tissue);
   const turgor::CaseHardeningProfile uniform = turgor::CaseHardeningProfile::uniform();
   const auto fresh = dry(t, c, max_steps, stop, observer, out, [&](auto& s, double x) {
-    s.prepare_dried_state(x, uniform, turgor::OsmoticDrying{});
+    s.prepare_dried_state(x, uniform, turgor::materials::for_material(turgor::WaterContentDrying{}, m));
   });
   if (!fresh) return out;
   const double n = static_cast<double>(t.size());

@@ -17,7 +17,7 @@ int main() {
   const double a0 = cell.fresh().area;
 
   for (double x : {0.8, 0.6}) {
-    turgor::prepare_dried_state(cell, x, turgor::OsmoticDrying{});  // starts from the last equilibrium
+    turgor::prepare_dried_state(cell, x, turgor::WaterContentDrying{});  // starts from the last equilibrium
     const turgor::RelaxationReport report = turgor::relax(cell);
     const turgor::geometry::ShapeMetrics m = cell.shape();
     std::cout << "X/X0 = " << x << ": A/A0 = " << m.area / a0 << ", solidity " << m.solidity << ", turgor "

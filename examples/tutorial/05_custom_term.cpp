@@ -38,6 +38,9 @@ double dried_area_ratio() {
   CellT cell(turgor::materials::apple(48));
   (void)turgor::relax(cell);
   cell.set_fresh_reference();
+  // The osmotic reading: its dried area is set by the wall alone (the fluid refills to P_T), so
+  // a stiffer wall shows in it. Under the default water-content reading the contents' volume
+  // sets a slack cell's area and the spring would change its shape instead.
   turgor::prepare_dried_state(cell, 0.6, turgor::OsmoticDrying{});
   (void)turgor::relax(cell);
   return cell.shape().area / cell.fresh().area;

@@ -11,6 +11,7 @@
 
 static_assert(turgor::DryingMethod<turgor::OsmoticDrying>);
 static_assert(turgor::DryingMethod<turgor::FixedMassDrying>);
+static_assert(turgor::DryingMethod<turgor::WaterContentDrying>);
 struct NotAMethod {};
 static_assert(!turgor::DryingMethod<NotAMethod>);
 
@@ -23,6 +24,38 @@ TEST_CASE("fluid mass rules: plain X/X0 and solute-aware (X/X0 X0 + 1)/(X0 + 1)"
   CHECK(solute.ratio(1.0) == turgor::test::approx(1.0));
   CHECK_THROWS_AS((void)plain.ratio(0.0), turgor::ParameterError);
   CHECK_THROWS_AS((void)plain.ratio(1.2), turgor::ParameterError);
+}
+
+TEST_CASE("ideal-shrinkage rule: the contents lose the water's volume; water_ratio inverts every rule") {
+  // apple, X0 = 5.25 kg/kg, rho_s = 1590 kg/m^3: at X/X0 = 0.3 the contents hold
+  // 0.3 * 5.25 kg water per kg solids: (1.575/1000 + 1/1590) / (5.25/1000 + 1/1590) m^3 per m^3.
+  const turgor::FluidMassRule ideal{turgor::FluidMassRule::Kind::ideal_shrinkage, 5.25, 1590.0};
+  CHECK(ideal.ratio(0.3) == turgor::test::approx((1.575e-3 + 1.0 / 1590.0) / (5.25e-3 + 1.0 / 1590.0)));
+  CHECK(ideal.ratio(0.3) == turgor::test::approx(0.375).epsilon(0.003));
+  CHECK(ideal.ratio(1.0) == turgor::test::approx(1.0));
+  // X -> 0 leaves the solids' volume: 1/rho_s over the fresh volume per kg solids
+  CHECK(ideal.ratio(1e-12) == turgor::test::approx((1.0 / 1590.0) / (5.25e-3 + 1.0 / 1590.0)).epsilon(1e-9));
+  for (const auto kind : {turgor::FluidMassRule::Kind::plain, turgor::FluidMassRule::Kind::solute_aware,
+                          turgor::FluidMassRule::Kind::ideal_shrinkage}) {
+    const turgor::FluidMassRule rule{kind, 5.25, 1590.0};
+    for (double x : {0.05, 0.3, 0.62, 1.0}) CHECK(rule.water_ratio(rule.ratio(x)) == turgor::test::approx(x).epsilon(1e-12));
+  }
+  CHECK(ideal.water_ratio(0.05) == 0.0);  // less than the solids' volume: no water left
+  const turgor::FluidMassRule bad{turgor::FluidMassRule::Kind::ideal_shrinkage, 5.25, -1.0};
+  CHECK_THROWS_AS((void)bad.ratio(0.5), turgor::ParameterError);
+}
+
+TEST_CASE("water-content reading: the rule's mass, P_T(x) = P_T0 x^n, Pi = -P_T(x), the valve, fresh attraction") {
+  const turgor::WaterContentDrying w{};
+  const auto d = w.dried_state(0.3, 2e5, 4e-6, 1.0, 2.0);
+  CHECK(*d.fluid_mass_ratio == turgor::test::approx(w.mass_rule.ratio(0.3)));
+  CHECK(d.state.turgor == turgor::test::approx(6e4));
+  CHECK(d.state.osmotic_potential == turgor::test::approx(-6e4));
+  CHECK(d.state.permeability == 4e-6);
+  CHECK(d.state.outflow_only);
+  CHECK(d.state.attraction_strength_ratio == 1.0);
+  CHECK(d.state.attraction_cutoff_ratio == 2.0);
+  CHECK_FALSE(turgor::OsmoticDrying{}.dried_state(0.3, 2e5, 4e-6, 1.0, 2.0).state.outflow_only);
 }
 
 TEST_CASE("osmotic and fixed-mass readings impose what they say") {

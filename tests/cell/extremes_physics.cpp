@@ -94,6 +94,8 @@ TEST_CASE("zero turgor: P_T0 = 0 is refused; a state with P_T = Pi = 0 deflates 
   CHECK(refused.outcome == Outcome::refused);
   CHECK(contains(refused.message, "turgor P_T0"));
   CHECK(contains(refused.message, "(0, inf)"));
+  // Run with P_amb = 0 (extreme_cases.hpp says why: with the ambient pressure a slack cell at
+  // P_T = Pi = 0 with open osmosis has no restoring force and drains past the rest wall).
   const auto r = run("zero turgor state", 100000);
   check_capped(r, 100000);
   CHECK(r.area_over_fresh < 1.0);         // it shrinks from the fresh state ...
@@ -110,7 +112,7 @@ TEST_CASE("K x 100: the osmosis dt limit sets the step, and the cell relaxes wit
   CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.02));
 }
 
-TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates past 10 A_hex, inside its wall") {
+TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates until fluid escapes, and the guard says so") {
   const auto stiff = run("G x 100", 200000);
   check_equilibrium(stiff);
   CHECK(stiff.area_over_hexagon < reference_area());
@@ -118,12 +120,15 @@ TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates past 10 A_hex, insi
   // turns on rounding: with the cell list's pair order it sloshed to the 60,000-step cap, with
   // the Verlet list's it settles at 43,000 steps (docs/extremes.md). Both are documented ends;
   // what must hold is the inflation, a finite state and no fluid outside the wall.
+  // It inflated past 10 A_hex and stayed inside its wall with K = 3 MPa and no ambient pressure.
+  // With K = 6 MPa fluid escapes between the wall particles of the 20x-stretched wall (after
+  // 34,400 steps without P_amb, after 100 with it: the ambient load presses the soft, unloaded
+  // initial hexagon onto the lattice before the fluid pushes back). The escape guard stops the
+  // run and names the particle (docs/extremes.md).
   const auto soft = run("G x 0.01", 60000);
-  CHECK((soft.outcome == Outcome::equilibrium || soft.outcome == Outcome::convergence));
-  if (soft.outcome == Outcome::convergence) check_capped(soft, 60000);
-  CHECK(soft.finite);
-  CHECK(soft.escaped == 0);
-  CHECK(soft.area_over_hexagon > 10.0);
+  CHECK(soft.outcome == Outcome::instability);
+  CHECK(contains(soft.message, "outside its wall polygon"));
+  CHECK(contains(soft.message, "fluid particle"));
 }
 
 TEST_CASE("cells of 20 um and 500 um are the same scene at another size") {
@@ -140,19 +145,21 @@ TEST_CASE("viscosity x 1000: the viscous limit sets dt and the run reaches its c
   CHECK(r.limiting == "viscous");
 }
 
-TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x is rescued by one halving; 3 x stops") {
+TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x and 3 x stop, naming the step and the particle") {
   const auto at = run("dt = 1.5 x limit", 200000);
   check_equilibrium(at);
   CHECK(at.dt_reductions == 0);
-  const auto rescued = run("dt = 2 x limit", 200000);
-  check_equilibrium(rescued);
-  CHECK(rescued.dt_reductions == 1);
-  CHECK(rescued.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.01));
-  const auto lost = run("dt = 3 x limit", 200000);
-  CHECK(lost.outcome == Outcome::instability);
-  CHECK(contains(lost.message, "at step"));
-  CHECK(contains(lost.message, "particle"));
-  CHECK(contains(lost.message, "= "));
+  // With K = 6 MPa the acoustic limit (15 ns) is within 2 x the dashpot's (8 ns) that sets dt:
+  // 2 x now breaks the acoustic limit too, which diverges within 40 steps, before the KE guard's
+  // growth test can halve dt (at K = 3 MPa 2 x broke only the dashpot's and one halving rescued
+  // it; docs/extremes.md).
+  for (const char* name : {"dt = 2 x limit", "dt = 3 x limit"}) {
+    const auto lost = run(name, 200000);
+    CHECK(lost.outcome == Outcome::instability);
+    CHECK(contains(lost.message, "at step"));
+    CHECK(contains(lost.message, "particle"));
+    CHECK(contains(lost.message, "= "));
+  }
 }
 
 TEST_CASE("tissues: 1 cell relaxes like the cell; 400 cells step without NaN to their cap") {

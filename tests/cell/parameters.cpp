@@ -77,7 +77,8 @@ TEST_CASE("derived numerics follow the stated formulas") {
   CHECK(d.wall_mass == turgor::test::approx(1.0e-12).epsilon(2e-2));
   CHECK(d.smoothing_length == turgor::test::approx(1.3 * d.spacing));
   CHECK(d.bending_stiffness == turgor::test::approx(2e-9).epsilon(0.05));  // trial: 2e-9 N m
-  CHECK(d.contact_strength == turgor::test::approx(2.4e-10).epsilon(0.05));  // trial: 2.4e-10 N m
+  // trial: 2.4e-10 N m at P_amb = 0; f0 carries the absolute load (P_T0 + P_amb) dx Z0 r0
+  CHECK(d.contact_strength == turgor::test::approx(2.4e-10 * (p.turgor + p.ambient_pressure) / p.turgor).epsilon(0.05));
   // k_wc = 10 k_w(lambda0) = 3.2e4 N/m at the paper's resolution (the trial cell, docs/parameters.md)
   CHECK(d.contraction_stiffness == turgor::test::approx(3.2e4).epsilon(0.05));
 }
@@ -192,5 +193,5 @@ TEST_CASE("CellState: its field table checks each value and names it as the chec
   turgor::visit_fields(r, s);
   CHECK(r.names == std::vector<std::string>{"state.x_over_x0", "state.turgor", "state.osmotic_potential",
                                             "state.permeability", "state.attraction_strength_ratio",
-                                            "state.attraction_cutoff_ratio"});
+                                            "state.attraction_cutoff_ratio", "state.outflow_only"});
 }

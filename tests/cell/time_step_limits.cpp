@@ -25,7 +25,8 @@ TEST_CASE("osmosis limit: far from binding in the apple preset") {
   const turgor::Cell cell = permeable_cell(1.0);
   const turgor::TimeStepLimits t = cell.time_step_limits();
   CHECK(std::isfinite(t.osmosis));
-  CHECK(t.osmosis > 10.0 * t.stable());
+  // 5.9x at 24 wall particles with K = 6 MPa (the limit goes as 1/c^2: it was 11.7x at 3 MPa)
+  CHECK(t.osmosis > 5.0 * t.stable());
   CHECK(t.limiting() != std::string("osmosis"));
 }
 
@@ -61,7 +62,9 @@ TEST_CASE("osmosis limit: stable at the limit, unstable at 3x it (lambda dt = 3 
     turgor::Cell cell = permeable_cell(scale);
     const double dt = 3.0 * cell.time_step_limits().osmosis;
     turgor::RelaxationSettings s;
-    s.max_steps = 4000;
+    // The runaway grows from round-off and saturates before it stops the run: the guard fired
+    // after 3,840-5,850 steps (K 3 or 6 MPa, P_amb 0 or 101 kPa); 20,000 leaves room.
+    s.max_steps = 20000;
     s.fixed_dt = dt;
     s.max_dt_reductions = 0;
     CHECK_THROWS_AS(turgor::relax(cell, s), turgor::InstabilityError);

@@ -72,7 +72,7 @@ class BasicCell {
     fluid_.density_rate.assign(nf, 0.0);
     fluid_.mass.assign(nf, numerics_.fluid_mass);
     fluid_.mass_rate.assign(nf, 0.0);
-    fluid_.pressure.assign(nf, p.turgor);
+    fluid_.pressure.assign(nf, p.ambient_pressure + p.turgor);
     wall_.velocity.assign(nw, Vec2::Zero());
     wall_.acceleration.assign(nw, Vec2::Zero());
     wall_.virtual_position.assign(nw, Vec2::Zero());
@@ -265,11 +265,18 @@ class BasicCell {
     for (std::size_t i = 0; i < fluid_.size(); ++i) v += fluid_.mass[i] / fluid_.density[i];
     return v / (std::abs(polygon_area()) * height_);
   }
-  /// Mean fluid pressure [Pa]: the measured turgor.
+  /// Mean gauge pressure of the fluid, P - P_amb [Pa]: the measured turgor.
   [[nodiscard]] double mean_pressure() const noexcept {
     double s = 0.0;
     for (double p : fluid_.pressure) s += p;
-    return s / static_cast<double>(fluid_.size());
+    return s / static_cast<double>(fluid_.size()) - params_.ambient_pressure;
+  }
+  /// Smallest absolute fluid pressure [Pa] (P_amb included): below 0 the fluid is in tension,
+  /// where weakly compressible SPH has the tensile instability.
+  [[nodiscard]] double min_absolute_pressure() const noexcept {
+    double m = INFINITY;
+    for (double p : fluid_.pressure) m = std::min(m, p);
+    return m;
   }
   /// max |rho/rho0 - 1|.
   [[nodiscard]] double density_error() const noexcept {
@@ -304,7 +311,7 @@ class BasicCell {
   [[nodiscard]] std::vector<double> segment_tensions() const {
     const std::size_t n = wall_.size();
     const auto bonds = make_terms<typename Policies::bond_terms>(
-        term_context(wall_perimeter(), std::abs(polygon_area())));
+        term_context(wall_perimeter(), polygon_area()));
     std::vector<double> t(n, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
       const double len = (wall_.position[(k + 1) % n] - wall_.position[k]).norm();
@@ -337,10 +344,13 @@ class BasicCell {
   [[nodiscard]] TimeStepLimits time_step_limits() const;
 
  private:
-  /// What the terms read, from the current state (geometry as given).
-  [[nodiscard]] CellTermContext term_context(double perimeter, double area) const noexcept {
-    return CellTermContext{params_, numerics_, state_, fresh_, fluid_, length_scale_, damping_, h_, height_,
-                           1.0 / height_, perimeter, area, pressure_term_, inverse_density_};
+  /// What the terms read, from the current state (geometry as given; `signed_area` > 0 for a
+  /// counter-clockwise wall).
+  [[nodiscard]] CellTermContext term_context(double perimeter, double signed_area) const noexcept {
+    return CellTermContext{params_,        numerics_,       state_,          fresh_,
+                           fluid_,         length_scale_,   damping_,        h_,
+                           height_,        1.0 / height_,   perimeter,       std::abs(signed_area),
+                           signed_area < 0.0 ? -1.0 : 1.0,  pressure_term_, inverse_density_};
   }
 
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.

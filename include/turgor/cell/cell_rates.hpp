@@ -29,13 +29,15 @@ void BasicCell<Policies>::compute_rates() {
   const double z_rate = height_rate(height_, previous_height_, last_dt_);
   previous_height_ = height_;
 
-  // Particle pass: pressures (A.13) and the per-particle factors of the pair terms.
+  // Particle pass: absolute pressures (A.13 about P_amb + P_T) and the per-particle factors of
+  // the pair terms.
+  const double reference_pressure = params_.ambient_pressure + state_.turgor;
   if (pressure_term_.size() != nf) {
     pressure_term_.resize(nf);
     inverse_density_.resize(nf);
   }
   for (std::size_t i = 0; i < nf; ++i) {
-    fluid_.pressure[i] = eos_.pressure(fluid_.density[i], state_.turgor);
+    fluid_.pressure[i] = eos_.pressure(fluid_.density[i], reference_pressure);
     pressure_term_[i] = sph::pressure_term(fluid_.pressure[i], fluid_.density[i]);
     inverse_density_[i] = 1.0 / fluid_.density[i];
     fluid_.acceleration[i].setZero();
@@ -47,7 +49,7 @@ void BasicCell<Policies>::compute_rates() {
   }
 
   // The terms of this evaluation, and one search over fluid, wall and virtual particles.
-  const CellTermContext ctx = term_context(perimeter, std::abs(area));
+  const CellTermContext ctx = term_context(perimeter, area);
   const auto fluid_pair = make_terms<typename Policies::fluid_pair_terms>(ctx);
   const auto fluid_wall = make_terms<typename Policies::fluid_wall_terms>(ctx);
   const auto wall_pair = make_terms<typename Policies::wall_pair_terms>(ctx);
@@ -107,7 +109,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   }
   // Every other bond term that states its axial stiffness (AxialStiffness) adds it; the
   // Neo-Hookean spring's, which depends on the stretch, is the maximum over segments above.
-  for_each_term(make_terms<typename Policies::bond_terms>(term_context(wall_perimeter(), std::abs(polygon_area()))),
+  for_each_term(make_terms<typename Policies::bond_terms>(term_context(wall_perimeter(), polygon_area())),
                 [&](const auto& term) {
                   if constexpr (AxialStiffness<std::remove_cvref_t<decltype(term)>>) k_max += term.axial_stiffness();
                 });

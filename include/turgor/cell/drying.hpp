@@ -11,7 +11,8 @@
 ///  3. imposes the method's turgor P_T, osmotic potential Pi, permeability and fluid-wall
 ///     attraction, and X/X0 for the contraction of A.8 (L0' = fresh segment lengths).
 ///
-/// Two readings of the method (docs/drying_methods.md):
+/// Three readings of the method (docs/drying_methods.md): `WaterContentDrying` (below, the
+/// default of every program), and the two earlier ones, kept for comparison:
 ///  - `OsmoticDrying`: L_p > 0 and Pi = -P_T(x): the fluid refills until P = P_T, so the mass
 ///    set in step 1 is forgotten and the wall law and P_T(x) alone set a round, taut cell.
 ///  - `FixedMassDrying`: L_p = 0 and P_T = 0: the fluid mass stays at its X/X0 value, as it
@@ -27,6 +28,7 @@
 ///  - turgor law (5.3): P_T(x) = P_T0 x^n with n = 1 by default (the simplest law that falls
 ///    to zero with the moisture, §5 of docs/parameters.md); in the fixed-mass reading P_T = 0,
 ///    because a fluid at rho0 has pressure P_T and could not fill a slack wall otherwise.
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <optional>
@@ -37,18 +39,54 @@
 
 namespace turgor {
 
-/// How the fluid mass follows X/X0 (docs/model.md §5.1).
+/// How the fluid mass follows X/X0 (docs/model.md §5.1), and back: the water it stands for.
+///
+///  - `plain`: the fluid is the water; its mass is X/X0 of fresh.
+///  - `solute_aware`: the fluid is water plus the dry solids, at one density: (X/X0 X0 + 1)/(X0 + 1).
+///  - `ideal_shrinkage`: the fluid stands for the cell's contents by *volume*. The contents
+///    shrink by the water's volume only (ideal shrinkage, no air enters):
+///      V/V0 = (X/rho_w + 1/rho_s) / (X0/rho_w + 1/rho_s),   X = (X/X0) X0,
+///    and the model fluid keeps its rho0, so its mass ratio is V/V0. The solids ride in the
+///    fluid particles' volume; the water mass ratio W/W0 is X/X0 (the solids stay), and
+///    `water_ratio` inverts the rule for a fluid that has lost mass through the valve.
 struct FluidMassRule {
-  enum class Kind { plain, solute_aware };
+  enum class Kind { plain, solute_aware, ideal_shrinkage };
   Kind kind = Kind::plain;
-  double fresh_moisture_dry_basis = 5.7;  ///< X0 [kg water / kg solids], for solute_aware
+  double fresh_moisture_dry_basis = 5.25;  ///< X0 [kg water / kg solids] (apple)
+  double solids_density = 1590.0;          ///< rho_s [kg m^-3] (apple), for ideal_shrinkage
+  double water_density = 1000.0;           ///< rho_w [kg m^-3], as the fluid's rho0
 
+  /// Fluid mass / fresh fluid mass at X/X0 = x.
   [[nodiscard]] double ratio(double x_over_x0) const {
     detail::require_in_half_open("X/X0", x_over_x0, 0.0, 1.0);
     if (kind == Kind::plain) return x_over_x0;
-    detail::require_positive("fresh moisture X0 (dry basis)", fresh_moisture_dry_basis);
+    check();
     const double x0 = fresh_moisture_dry_basis;
-    return (x_over_x0 * x0 + 1.0) / (x0 + 1.0);
+    if (kind == Kind::solute_aware) return (x_over_x0 * x0 + 1.0) / (x0 + 1.0);
+    const double solids = 1.0 / solids_density;
+    return (x_over_x0 * x0 / water_density + solids) / (x0 / water_density + solids);
+  }
+  /// Water mass / fresh water mass of a fluid whose mass is `fluid_mass_ratio` of fresh (the
+  /// inverse of `ratio`; 0 when the fluid holds no more than the solids).
+  [[nodiscard]] double water_ratio(double fluid_mass_ratio) const {
+    if (kind == Kind::plain) return fluid_mass_ratio;
+    check();
+    const double x0 = fresh_moisture_dry_basis;
+    double w = 0.0;
+    if (kind == Kind::solute_aware) {
+      w = (fluid_mass_ratio * (x0 + 1.0) - 1.0) / x0;
+    } else {
+      const double solids = 1.0 / solids_density;
+      w = (fluid_mass_ratio * (x0 / water_density + solids) - solids) * water_density / x0;
+    }
+    return std::max(0.0, w);
+  }
+
+ private:
+  void check() const {
+    detail::require_positive("fresh moisture X0 (dry basis) [kg/kg]", fresh_moisture_dry_basis);
+    detail::require_positive("solids density rho_s [kg/m^3]", solids_density);
+    detail::require_positive("water density rho_w [kg/m^3]", water_density);
   }
 };
 
@@ -64,6 +102,31 @@ template <class M>
 concept DryingMethod = requires(const M& m, double x, double p_t0, double lp, double a, double rc) {
   { M::name } -> std::convertible_to<std::string_view>;
   { m.dried_state(x, p_t0, lp, a, rc) } -> std::same_as<DriedState>;
+  { m.mass_rule.water_ratio(x) } -> std::same_as<double>;
+};
+
+/// The water-content reading (the default of every program; docs/drying_methods.md): the water
+/// of a dried state is set by X/X0, and nothing flows in.
+///  - fluid mass: `mass_rule` (ideal shrinkage by default: the contents lose the water's volume);
+///  - turgor P_T(x) = P_T0 x^n and Pi = -P_T(x), with A.18 as a one-way valve on the mean gauge
+///    pressure (`outflow_only`): a taut cell whose contents would be above P_T(x) lets water
+///    out until it is at P_T(x); a slack cell keeps its water and wrinkles;
+///  - fluid-wall attraction (A.20) at the fresh values: the ambient pressure (P_amb of
+///    CellParameters) presses the wall onto the fluid, so no stronger attraction is needed.
+struct WaterContentDrying {
+  static constexpr std::string_view name = "water_content";
+  double turgor_exponent = 1.0;  ///< n of P_T = P_T0 x^n
+  FluidMassRule mass_rule{FluidMassRule::Kind::ideal_shrinkage};
+
+  [[nodiscard]] DriedState dried_state(double x, double turgor0, double permeability,
+                                       double attraction, double cutoff) const {
+    detail::require_in_half_open("X/X0", x, 0.0, 1.0);
+    detail::require_non_negative("turgor exponent", turgor_exponent);
+    const double p_t = turgor0 * std::pow(x, turgor_exponent);
+    return {mass_rule.ratio(x), CellState{.x_over_x0 = x, .turgor = p_t, .osmotic_potential = -p_t,
+                                          .permeability = permeability, .attraction_strength_ratio = attraction,
+                                          .attraction_cutoff_ratio = cutoff, .outflow_only = true}};
+  }
 };
 
 struct OsmoticDrying {

@@ -42,6 +42,8 @@ struct CellParameters {
   double fluid_density = 1000.0;       ///< rho0 [kg m^-3]
   double compression_modulus = 3.0e6;  ///< K [Pa]
   double viscosity = 0.05;             ///< mu [Pa s]
+  /// delta of the delta-SPH density diffusion (terms/density_diffusion.hpp); 0 turns it off.
+  double density_diffusion = 0.1;
   double turgor = 200.0e3;             ///< P_T0, fresh turgor [Pa]
   double osmotic_potential = -200.0e3; ///< Pi of the fresh state [Pa] (negative)
   double permeability = 4.0e-6;        ///< L_p [m Pa^-1 s^-1] (inflated, see materials/apple.hpp)
@@ -51,8 +53,14 @@ struct CellParameters {
   /// mean pressure those errors persisted (3 % in the wall layer, measured) and the relaxed
   /// cell kept moving. Both have the same cell-level equilibrium P = -Pi (docs/decisions.md).
   bool osmosis_per_particle = true;
+  /// P_amb [Pa]: the pressure of the cell's surroundings (air, apoplast). It is the reference
+  /// of the equation of state (P = P_amb + P_T + K[(rho/rho0)^7 - 1]) and an equal inward load
+  /// on every wall segment, so the wall and A.18 feel only the gauge pressure P - P_amb while
+  /// the fluid stays in absolute compression down to a gauge of -P_amb (docs/model.md §3.4).
+  /// 0 gives the paper's A.13 literally. Default: the standard atmosphere, 101.325 kPa.
+  double ambient_pressure = 101.325e3;
   // --- contacts (A.5, A.6, A.19, A.20) -----------------------------------------------------
-  double contact_strength_ratio = 1.0;   ///< f0 / (|P_T0| dx Z0 r0): LJ strength per pressure load
+  double contact_strength_ratio = 1.0;   ///< f0 / ((P_T0 + P_amb) dx Z0 r0): LJ strength per pressure load
   double fluid_wall_contact_ratio = 0.5; ///< r0 / dx for fluid-wall and fluid-virtual repulsion
   double wall_wall_contact_ratio = 0.8;  ///< r0 / L0 for non-bonded wall-wall repulsion
   double attraction_strength_ratio = 1.0;  ///< f0a / f0 of the fluid-wall attraction
@@ -68,7 +76,7 @@ struct CellParameters {
 /// valid range, meaning and scene key. Validation, checkpoints (`visit_fields`), scene files
 /// (scene/) and docs/scene.md are all read from this table; a field added to CellParameters
 /// is added here and nowhere else.
-inline constexpr std::array<Field<CellParameters>, 25> cell_fields{{
+inline constexpr std::array<Field<CellParameters>, 27> cell_fields{{
     {.name = "wall_particles", .member = &CellParameters::wall_particles, .symbol = "n_w",
      .range = range::at_least(12, "fewer cannot close a wall around a fluid lattice"),
      .meaning = "wall particles per cell (a multiple of 6 for tissues)",
@@ -119,6 +127,10 @@ inline constexpr std::array<Field<CellParameters>, 25> cell_fields{{
     {.name = "viscosity", .member = &CellParameters::viscosity, .symbol = "mu", .unit = "Pa s",
      .range = range::non_negative(), .meaning = "fluid viscosity",
      .scene = {"viscosity_pa_s", "Pa s"}},
+    {.name = "density_diffusion", .member = &CellParameters::density_diffusion, .symbol = "delta",
+     .range = range::closed(0.0, 1.0),
+     .meaning = "delta-SPH density diffusion (Molteni & Colagrossi 2009; 0 = off)",
+     .scene = {"density_diffusion"}},
     {.name = "turgor", .member = &CellParameters::turgor, .symbol = "P_T0", .unit = "Pa",
      .range = range::positive(), .meaning = "fresh turgor", .scene = {"turgor_kpa", "kPa", 3}},
     {.name = "osmotic_potential", .member = &CellParameters::osmotic_potential, .symbol = "Pi",
@@ -131,8 +143,12 @@ inline constexpr std::array<Field<CellParameters>, 25> cell_fields{{
     {.name = "osmosis_per_particle", .member = &CellParameters::osmosis_per_particle,
      .meaning = "A.18 driven by each particle's pressure (true) or the cell's mean (false)",
      .scene = {"osmosis_per_particle"}},
+    {.name = "ambient_pressure", .member = &CellParameters::ambient_pressure, .symbol = "P_amb",
+     .unit = "Pa", .range = range::non_negative(),
+     .meaning = "pressure of the surroundings: reference of A.13 and inward load on the wall (0: the paper's A.13)",
+     .scene = {"ambient_pressure_kpa", "kPa", 3}},
     {.name = "contact_strength_ratio", .member = &CellParameters::contact_strength_ratio,
-     .range = range::positive(), .meaning = "LJ strength f0 / (|P_T0| dx Z0 r0)",
+     .range = range::positive(), .meaning = "LJ strength f0 / ((P_T0 + P_amb) dx Z0 r0)",
      .scene = {"contact_strength_ratio"}},
     {.name = "fluid_wall_contact_ratio", .member = &CellParameters::fluid_wall_contact_ratio,
      .symbol = "r0/dx", .range = range::half_open(0.0, 1.0),
@@ -193,10 +209,12 @@ struct DerivedNumerics {
   d.contraction_stiffness = p.contraction_rigidity / d.segment_length;
   d.fluid_wall_length = p.fluid_wall_contact_ratio * d.spacing;
   d.wall_wall_length = p.wall_wall_contact_ratio * d.segment_length;
-  // The LJ contact must be able to carry the pressure load of one particle's face,
-  // P dx Z0, at a compression of order r0: f0 = ratio |P_T0| dx Z0 r0.
-  d.contact_strength =
-      p.contact_strength_ratio * p.turgor * d.spacing * p.height * d.fluid_wall_length;
+  // The LJ contact must be able to carry the absolute pressure load of one particle's face,
+  // (P_T0 + P_amb) dx Z0, at a compression of order r0: f0 = ratio (P_T0 + P_amb) dx Z0 r0.
+  // The ambient load on the wall balances P_amb, but the fluid presses on the wall with its
+  // absolute pressure, so without P_amb here fluid escapes through the wall.
+  d.contact_strength = p.contact_strength_ratio * (p.turgor + p.ambient_pressure) * d.spacing *
+                       p.height * d.fluid_wall_length;
   return d;
 }
 

@@ -19,7 +19,9 @@
 #include "turgor/kernels/quartic.hpp"
 #include "turgor/neighbors/concepts.hpp"
 #include "turgor/neighbors/verlet_list.hpp"
+#include "turgor/terms/ambient_load.hpp"
 #include "turgor/terms/continuity.hpp"
+#include "turgor/terms/density_diffusion.hpp"
 #include "turgor/terms/fluid_wall_contact.hpp"
 #include "turgor/terms/osmosis.hpp"
 #include "turgor/terms/pressure_gradient.hpp"
@@ -34,18 +36,19 @@
 namespace turgor {
 
 /// The paper's cell (A.1-A.20): quartic kernel, Tait fluid (A.13), A.17 height, SPH pressure,
-/// viscosity and continuity (A.10, A.11, A.15), fluid-wall repulsion and attraction (A.5/A.6,
+/// viscosity and continuity (A.10, A.11, A.15) with delta-SPH density diffusion, fluid-wall repulsion and attraction (A.5/A.6,
 /// A.19, A.20), wall-wall repulsion, Neo-Hookean spring, contraction and dashpot (A.2, A.8,
-/// A.4), bending (A.7), osmosis (A.18); kick-drift-kick leapfrog over a Verlet list.
+/// A.4), bending (A.7), the ambient pressure's load on the wall (docs/model.md §3.4), osmosis
+/// (A.18); kick-drift-kick leapfrog over a Verlet list.
 struct DefaultCellPolicies {
   using kernel = QuarticKernel;
   using equation_of_state = TaitEquationOfState;
   using height_law = WallIncompressibleHeight;
-  using fluid_pair_terms = TermList<PressureGradient, Viscosity, Continuity>;
+  using fluid_pair_terms = TermList<PressureGradient, Viscosity, Continuity, DensityDiffusion>;
   using fluid_wall_terms = TermList<FluidWallRepulsion, FluidWallAttraction>;
   using wall_pair_terms = TermList<WallWallRepulsion>;
   using bond_terms = TermList<WallSpring, WallContraction, WallDashpot>;
-  using vertex_terms = TermList<WallBending>;
+  using vertex_terms = TermList<WallBending, AmbientLoad>;
   using particle_terms = TermList<Osmosis>;
   using integrator = Leapfrog;
   using neighbor_search = VerletList;  // docs/performance.md "Verlet list": before/after
@@ -57,7 +60,7 @@ namespace detail {
 /// forces(x0, x1, x2); of a particle list, a term with mass_rate(i). A term whose member does
 /// not match its role exactly would otherwise be silently left out by the loop.
 template <class T>
-concept FluidPairRole = MomentumPairTerm<T> || ContinuityPairTerm<T>;
+concept FluidPairRole = MomentumPairTerm<T> || ContinuityPairTerm<T> || DensityExchangePairTerm<T>;
 template <class T>
 concept BondRole = AxialBondTerm<T> || VelocityBondTerm<T>;
 template <class T>

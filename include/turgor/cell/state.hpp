@@ -16,6 +16,9 @@ struct CellState {
   double permeability = 0.0;       ///< L_p in use [m Pa^-1 s^-1]; 0 closes the wall
   double attraction_strength_ratio = 1.0;  ///< f0a / f0
   double attraction_cutoff_ratio = 2.0;    ///< rc / r0
+  /// A.18 as a one-way valve: water leaves while the cell's mean gauge pressure exceeds -Pi
+  /// and never flows back in (docs/model.md §3.6).
+  bool outflow_only = false;
 
   /// Throws ParameterError naming the first invalid value, its value and valid range.
   void validate() const;
@@ -23,7 +26,7 @@ struct CellState {
 };
 
 /// Every value of a drying state, as `cell_fields` (cell/parameters.hpp) for the parameters.
-inline constexpr std::array<Field<CellState>, 6> state_fields{{
+inline constexpr std::array<Field<CellState>, 7> state_fields{{
     {.name = "x_over_x0", .member = &CellState::x_over_x0, .symbol = "X/X0",
      .range = range::half_open(0.0, 1.0), .meaning = "normalised moisture content"},
     {.name = "turgor", .member = &CellState::turgor, .symbol = "P_T", .unit = "Pa",
@@ -38,6 +41,8 @@ inline constexpr std::array<Field<CellState>, 6> state_fields{{
      .meaning = "strength of the fluid-wall attraction"},
     {.name = "attraction_cutoff_ratio", .member = &CellState::attraction_cutoff_ratio,
      .symbol = "rc/r0", .range = range::above(1.0), .meaning = "cutoff of the fluid-wall attraction"},
+    {.name = "outflow_only", .member = &CellState::outflow_only,
+     .meaning = "A.18 as a one-way valve on the cell's mean gauge pressure: water only leaves"},
 }};
 
 inline void CellState::validate() const { validate_fields(state_fields, *this); }

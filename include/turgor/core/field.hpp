@@ -108,7 +108,8 @@ struct Field {
 /// Checks every field of `p` in table order; throws ParameterError for the first invalid one.
 template <class P, std::size_t N>
 void validate_fields(const std::array<Field<P>, N>& fields, const P& p) {
-  for (const Field<P>& f : fields) f.check(f.get(p));
+  for (const Field<P>& f : fields)
+    if (!f.is_bool()) f.check(f.get(p));  // a bool has no range
 }
 
 /// Passes every field of `p` to `ar(prefix + name, member)` in table order (the checkpoint

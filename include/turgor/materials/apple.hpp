@@ -50,11 +50,18 @@ inline constexpr double apple_fresh_stretch = 1.10;
   // only sets wall inertia, which does not change an equilibrium.
   p.fluid_density = 1000.0;
   p.wall_density = 1000.0;
-  // INFERRED (§6 of docs/parameters.md): K = 3 MPa keeps the density change for 0.2 MPa below 1 %
-  // (0.9 %); TRIAL: up to 10 MPa moved the fresh area by < 0.8 %.
-  p.compression_modulus = 3.0e6;
+  // CALIBRATED (docs/parameters.md §6, scripts in docs/drying_methods.md): K = 6 MPa, the smallest
+  // of 3, 6 and 10 MPa for which the water-content apple cell at 96 wall particles keeps
+  // max |rho/rho0 - 1| <= 3 % in every state (3 MPa: 3.8-6.5 % at X/X0 = 0.3, in the layer next to
+  // the wall; 6 MPa: 1.7-2.3 %; 10 MPa: 1.3 %, but transients then let 0.7 % of the water out
+  // through the valve at X/X0 = 0.8). It costs nothing: the acoustic step (7-14 ns) stays above
+  // the wall's (1.6-8 ns). Earlier: 3 MPa kept the change for 0.2 MPa below 1 %.
+  p.compression_modulus = 6.0e6;
   // FOUND (qualitative): "higher viscosity compared to water"; 0.05 Pa s chosen (TRIAL).
   p.viscosity = 0.05;
+  // FOUND (numerical): delta = 0.1, the value Molteni & Colagrossi (2009) and Antuono et al.
+  // (2010) recommend for delta-SPH; it damps the wall layer's density drift (docs/decisions.md).
+  p.density_diffusion = 0.1;
   // INFERRED: physical L_p is 2e-14..4e-13 m/(Pa s) (§6 of docs/parameters.md, FOUND range); the
   // model uses 4e-6 (TRIAL), about 1e7 times more, because L_p sets only how fast osmosis
   // equilibrates, never the equilibrium.
@@ -71,7 +78,13 @@ inline constexpr double apple_fresh_stretch = 1.10;
     const NeoHookeanWall wall(p.shear_modulus, p.height, p.wall_thickness, p.beta);
     p.contraction_rigidity = 10.0 * wall.stiffness(apple_fresh_stretch, 1.0);
   }
-  // TRIAL: LJ strength f0 = P_T0 dx Z0 r0, r0 = 0.5 dx fluid-wall and 0.8 L0 wall-wall.
+  // FOUND: the surroundings at the standard atmosphere, 101.325 kPa (ISO 2533); the reference of
+  // A.13 and an inward load on the wall (docs/model.md §3.4: it keeps the fluid of a slack,
+  // wrinkled cell in absolute compression, where weakly compressible SPH is stable).
+  p.ambient_pressure = 101.325e3;
+  // TRIAL: LJ strength f0 = (P_T0 + P_amb) dx Z0 r0 (the trial's f0 = P_T0 dx Z0 r0 at P_amb = 0;
+  // 1.5 x that with P_amb = 100 kPa in the ambient-pressure trial), r0 = 0.5 dx fluid-wall and
+  // 0.8 L0 wall-wall.
   p.contact_strength_ratio = 1.0;
   p.fluid_wall_contact_ratio = 0.5;
   p.wall_wall_contact_ratio = 0.8;

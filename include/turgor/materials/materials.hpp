@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "turgor/cell/drying.hpp"
 #include "turgor/cell/parameters.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/materials/apple.hpp"
@@ -31,12 +32,14 @@
 
 namespace turgor::materials {
 
-/// A material: its cell parameters, its pectin layer and the fresh moisture it was dried from.
+/// A material: its cell parameters, its pectin layer, the fresh moisture it was dried from
+/// and the density of its dry solids (the ideal-shrinkage rule of cell/drying.hpp).
 struct Material {
   std::string name;
   CellParameters cell;
   TissueParameters tissue;
   double fresh_moisture_dry_basis = 0.0;  ///< X0 [kg water / kg solids]
+  double solids_density = 0.0;            ///< rho_s [kg m^-3]
 };
 
 namespace detail {
@@ -90,8 +93,12 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
 
 /// Apple (Gala): see materials/apple.hpp for every cell value.
 [[nodiscard]] inline Material apple_material(int wall_particles = 96) {
-  Material m{"apple", apple(wall_particles), detail::proportional_pectin(apple_fresh_diameter), 5.25};
-  // X0 = 5.25 kg/kg (84 % w.b., extension-sheet value, §5 of docs/parameters.md: RANGE/INFERRED).
+  Material m{"apple", apple(wall_particles), detail::proportional_pectin(apple_fresh_diameter), 5.25,
+             1590.0};
+  // X0 = 5.25 kg/kg FOUND/INFERRED: 16.0 % dry matter (Belitz, Grosch, Schieberle, Food
+  //   Chemistry, table of fruit composition), X0 = 84.0 / 16.0.
+  // rho_s = 1590 kg/m^3 INFERRED: Choi & Okos (1986) constituent densities at 20 C for solids
+  //   that are mostly carbohydrate and fibre (docs/parameters.md §7).
   // Pectin: g = 2 um CHOSEN (real middle lamella 0.1-1 um, §5 of docs/parameters.md; thicker so the
   // contact closes the gaps of a 96-particle wall), "proportional to the cell size" (PAPER
   // §2.6) for the other materials; k_pectin = 0.1 k_w CHOSEN inside the 0.01-1 k_w range
@@ -110,7 +117,9 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 200e-6, pt = 200e3, t0 = 1.0e-6;
   Material m{"potato",
              detail::sized_cell(wall_particles, d0, pt, detail::laplace_modulus(pt, d0, t0), t0, 0.25),
-             detail::proportional_pectin(d0), 3.76};  // X0 = 3.76 (79 % w.b., docs/parameters.md)
+             detail::proportional_pectin(d0), 3.75, 1578.0};
+  // X0 = 3.75 FOUND/INFERRED: 78.96 % water (ASHRAE Handbook, Thermal Properties of Foods);
+  // rho_s = 1578 INFERRED from that composition with the Choi & Okos densities.
   return m;
 }
 
@@ -118,14 +127,17 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
 [[nodiscard]] inline Material carrot_material(int wall_particles = 96) {
   // D0 = 80 um CHOSEN in the typical 50-120 um (§5 of docs/parameters.md, UNKNOWN); the smallest
   //   cells, as the paper's carrot tissue is the smallest.
-  // P_T0 = 500 kPa FOUND: ~0.5 MPa after the first weeks of cold storage, > 0.9 MPa fresh
-  //   (Herppich et al. 2001, §5 of docs/parameters.md); the paper's carrot has the highest turgor.
+  // P_T0 = 500 kPa FOUND for stored roots: Herppich et al. (2001) measured > 0.9 MPa in the
+  //   first ~40 days of cold storage and ~0.5 MPa over the following ~100 days; 500 kPa is the
+  //   stored root, the value the study uses (the paper's carrot has the highest turgor either
+  //   way). A fresh root is `cell.turgor_kpa = 900` (docs/parameters.md §4).
   // G = E/3, E = 100 MPa PAPER (§2.6, grape and carrot); T0 from Laplace (INFERRED): 1.7 um.
   // a/b = 0.7 CHOSEN: the paper's "intense cell wall contraction forces" for carrot.
   const double d0 = 80e-6, pt = 500e3, g = 100e6 / 3.0;
   Material m{"carrot",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.7),
-             detail::proportional_pectin(d0), 6.69};  // X0 = 6.69 (87 % w.b., docs/parameters.md; slices 8.52 FOUND)
+             detail::proportional_pectin(d0), 7.19, 1585.0};
+  // X0 = 7.19 FOUND/INFERRED: 87.79 % water (ASHRAE, as potato); rho_s = 1585 INFERRED (Choi & Okos).
   return m;
 }
 
@@ -142,7 +154,9 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   const double d0 = 160e-6, pt = 80e3, g = 100e6 / 3.0;
   Material m{"grape",
              detail::sized_cell(wall_particles, d0, pt, g, detail::laplace_thickness(pt, d0, g), 0.6),
-             detail::proportional_pectin(d0), 4.26};  // X0 = 4.26 (81 % w.b., docs/parameters.md)
+             detail::proportional_pectin(d0), 4.29, 1590.0};
+  // X0 = 4.29 FOUND/INFERRED: 18.9 % dry matter (the same food-composition table as apple);
+  // rho_s = 1590 INFERRED (Choi & Okos, sugars and fibre).
   return m;
 }
 
@@ -154,6 +168,19 @@ inline constexpr double fresh_stretch = apple_fresh_stretch;  // lambda0 = 1.10
   if (name == "grape") return grape_material(wall_particles);
   throw Error("turgor: unknown material '" + std::string(name) +
               "'; valid materials: apple, potato, carrot, grape");
+}
+
+/// `method` with the material's X0 and solids density in its mass rule, where the rule uses them
+/// (ideal_shrinkage, solute_aware); a plain rule, or a method without one, is returned as is.
+template <class Method>
+[[nodiscard]] Method for_material(Method method, const Material& m) {
+  if constexpr (requires { method.mass_rule.solids_density; }) {
+    if (method.mass_rule.kind != FluidMassRule::Kind::plain) {
+      method.mass_rule.fresh_moisture_dry_basis = m.fresh_moisture_dry_basis;
+      method.mass_rule.solids_density = m.solids_density;
+    }
+  }
+  return method;
 }
 
 inline constexpr std::array<std::string_view, 4> material_names{"apple", "potato", "carrot", "grape"};

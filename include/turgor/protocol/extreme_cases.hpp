@@ -249,10 +249,16 @@ inline std::vector<Case> cases() {
                                   {0.6, 0.3, 0.1, 0.05}, turgor::OsmoticDrying{}));
   c.push_back(detail::fresh_case("zero turgor, fresh P_T0 = 0", "CellParameters::turgor = 0",
                                  base_with([](CellParameters& p) { p.turgor = 0.0; p.osmotic_potential = 0.0; })));
-  c.push_back({"zero turgor state", "relaxed fresh cell, then P_T = 0 and Pi = 0 (L_p kept)",
+  // Without the ambient pressure: with it, the slack cell at P_T = Pi = 0 and open osmosis is in
+  // neutral equilibrium below the rest wall (any area, zero gauge pressure), and the residual
+  // bias of the ambient load (0.2 % of the fresh area at 48 wall particles) drained it to 0.35 of
+  // the fresh area in 125,000 steps (docs/extremes.md).
+  c.push_back({"zero turgor state", "relaxed fresh cell (P_amb = 0), then P_T = 0 and Pi = 0 (L_p kept)",
                [](const Resolution& res) {
                  return detail::classify("zero turgor state", [&](Result& r) {
-                   turgor::Cell cell(res.base(res.wall_particles));
+                   CellParameters base = res.base(res.wall_particles);
+                   base.ambient_pressure = 0.0;
+                   turgor::Cell cell(base);
                    double fresh_area = 0.0;
                    const detail::Watch watch(r, cell, &fresh_area);
                    const turgor::RelaxationSettings set = detail::settings(res.max_steps);

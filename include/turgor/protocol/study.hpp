@@ -150,6 +150,7 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
         plan.log(detail::format("    %s: step %zu, dt %.2f ns, area drift %.1e, KE %.1e\n", current.c_str(),
                                 p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy));
     };
+    const Method reading = materials::for_material(method, mat.material);
     Tissue fresh(mat.material.cell, mat.layout, mat.material.tissue);
     settings.kinetic_damping_interval = 0;  // the fresh inflation is a large transient
     const StateOutcome fresh_run = protocol.relax_fresh(fresh, name + "_fresh", name + " fresh", settings);
@@ -165,7 +166,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
       io::XyzSeries xyz;
       std::vector<std::pair<double, std::string>> series;
       const std::string stem = name + "_" + condition;
-      append_rows(rows, fresh, name, condition, 1.0, ones, fresh_run.steps, fresh_run.converged());
+      append_rows(rows, fresh, name, condition, 1.0, ones, fresh_run.steps, fresh_run.converged(),
+                  reading.mass_rule);
       write_snapshot(fresh, ones, out / "snapshots" / (stem + "_1.00.vtp"), xyz, 1.0);
       series.emplace_back(1.0, stem + "_1.00.vtp");
       Tissue t = fresh;
@@ -176,14 +178,14 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
             t, dried,
             [&](Tissue& s, double x) {
               at = x;
-              s.prepare_dried_state(x, profile, method);
+              s.prepare_dried_state(x, profile, reading);
             },
             [&](double x) { return stem + "_" + state_tag(x); },
             [&](double x) { return name + " " + condition + " X/X0 = " + state_tag(x); }, settings,
             [&](double x, const StateOutcome& f) {
               result.all_converged = result.all_converged && f.converged();
               const std::vector<double> xs = cell_moistures(profile, mat.layout.layer, x);
-              append_rows(rows, t, name, condition, x, xs, f.steps, f.converged());
+              append_rows(rows, t, name, condition, x, xs, f.steps, f.converged(), reading.mass_rule);
               write_snapshot(t, xs, out / "snapshots" / (stem + "_" + state_tag(x) + ".vtp"), xyz, x);
               series.emplace_back(x, stem + "_" + state_tag(x) + ".vtp");
               // Finished states are kept as they come, never replacing a longer table.

@@ -2,8 +2,8 @@
 /// \file
 /// The case-hardening study's measurements and tables (protocol/study.hpp runs the study).
 ///
-/// Per cell and state a `CellRow` (shape metrics, turgor, density error, fluid fill, escaped
-/// fluid, steps, convergence, centroid). `write_study` writes them as DIR/study.csv;
+/// Per cell and state a `CellRow` (shape metrics, turgor, the fluid diagnostics of
+/// protocol/diagnostics.hpp, escaped fluid, steps, convergence, centroid). `write_study` writes them as DIR/study.csv;
 /// `write_summary` writes DIR/summary.csv: per material x condition x state, for all cells and
 /// per layer, the mean of each cell's ratio to its own fresh state (solidity: the mean itself).
 /// Both write a partial table (a run still going, or one that stopped) only when it does not
@@ -26,6 +26,7 @@
 #include "turgor/core/types.hpp"
 #include "turgor/geometry/polygon.hpp"
 #include "turgor/io/csv.hpp"
+#include "turgor/protocol/diagnostics.hpp"
 #include "turgor/io/vtk.hpp"
 #include "turgor/io/xyz.hpp"
 #include "turgor/tissue/tissue.hpp"
@@ -38,7 +39,8 @@ struct CellRow {
   double boundary_x = 1.0, cell_x = 1.0;
   int cell_id = 0, layer = 0;
   geometry::ShapeMetrics shape{};
-  double turgor_pa = 0.0, density_error = 0.0, fluid_fill = 1.0;
+  double turgor_pa = 0.0;
+  FluidDiagnostics fluid{};
   std::size_t escaped = 0, steps = 0;
   bool converged = true;
   Vec2 centroid = Vec2::Zero();
@@ -75,9 +77,11 @@ inline void write_snapshot(const Tissue& t, const std::vector<double>& xs, const
   xyz.add(f);
 }
 
-inline void append_rows(std::vector<CellRow>& rows, const Tissue& t, const std::string& material,
+/// Appends one row per cell of `t`; `rule` is the drying reading's mass rule.
+template <class MassRule>
+void append_rows(std::vector<CellRow>& rows, const Tissue& t, const std::string& material,
                  const std::string& condition, double boundary_x, const std::vector<double>& xs,
-                 std::size_t steps, bool converged) {
+                 std::size_t steps, bool converged, const MassRule& rule) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     const auto& c = t.cell(i);
     CellRow r;
@@ -89,8 +93,7 @@ inline void append_rows(std::vector<CellRow>& rows, const Tissue& t, const std::
     r.layer = t.layout().layer[i];
     r.shape = c.shape();
     r.turgor_pa = c.mean_pressure();
-    r.density_error = c.density_error();
-    r.fluid_fill = c.fluid_fill();
+    r.fluid = measure_fluid(c, rule);
     r.escaped = c.escaped_fluid_count();
     r.steps = steps;
     r.converged = converged;
@@ -105,14 +108,17 @@ inline bool write_study(const std::vector<CellRow>& rows, const std::filesystem:
   io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_cell",
                               "cell_id", "layer", "area_um2", "perimeter_um", "feret_um",
                               "roundness", "elongation", "compactness", "turgor_kpa", "solidity",
-                              "concave_vertices", "converged", "steps", "density_error",
-                              "fluid_fill", "escaped_fluid", "centroid_x_um", "centroid_y_um"});
+                              "concave_vertices", "converged", "steps", "water_mass_ratio",
+                              "fluid_mass_ratio", "density_error", "fluid_fill", "void_fraction",
+                              "min_abs_pressure_kpa", "escaped_fluid", "centroid_x_um", "centroid_y_um"});
   for (const CellRow& r : rows) {
     const auto& s = r.shape;
     table.add_row({r.material, r.condition, r.boundary_x, r.cell_x, r.cell_id, r.layer,
                    s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
                    s.elongation, s.compactness, r.turgor_pa * 1e-3, s.solidity, s.concave_vertices,
-                   r.converged, r.steps, r.density_error, r.fluid_fill, r.escaped,
+                   r.converged, r.steps, r.fluid.water_mass_ratio, r.fluid.fluid_mass_ratio,
+                   r.fluid.density_error, r.fluid.fluid_fill, r.fluid.void_fraction,
+                   r.fluid.min_absolute_pressure * 1e-3, r.escaped,
                    r.centroid.x() * 1e6, r.centroid.y() * 1e6});
   }
   if (!complete) return table.write_unless_shorter(path);
@@ -124,7 +130,8 @@ inline bool write_study(const std::vector<CellRow>& rows, const std::filesystem:
 /// to its own fresh state (solidity: the mean itself).
 inline bool write_summary(const std::vector<CellRow>& rows, const std::filesystem::path& path, bool complete) {
   io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_mean",
-                              "layer", "A_A0", "D_D0", "P_P0", "R_R0", "EL_EL0", "C_C0", "solidity"});
+                              "layer", "A_A0", "D_D0", "P_P0", "R_R0", "EL_EL0", "C_C0", "solidity",
+                              "water_mass_ratio"});
   std::map<std::tuple<std::string, std::string, int>, const CellRow*> fresh;
   for (const CellRow& r : rows)
     if (r.boundary_x == 1.0) fresh[{r.material, r.condition, r.cell_id}] = &r;
@@ -146,7 +153,7 @@ inline bool write_summary(const std::vector<CellRow>& rows, const std::filesyste
     for (const CellRow* r : members) xmean += r->cell_x;
     xmean /= static_cast<double>(members.size());
     for (int layer = -1; layer <= max_layer; ++layer) {
-      double a = 0, d = 0, p = 0, rr = 0, el = 0, c = 0, sol = 0;
+      double a = 0, d = 0, p = 0, rr = 0, el = 0, c = 0, sol = 0, water = 0;
       int n = 0;
       for (const CellRow* r : members) {
         if (layer >= 0 && r->layer != layer) continue;
@@ -158,13 +165,14 @@ inline bool write_summary(const std::vector<CellRow>& rows, const std::filesyste
         el += r->shape.elongation / f.shape.elongation;
         c += r->shape.compactness / f.shape.compactness;
         sol += r->shape.solidity;
+        water += r->fluid.water_mass_ratio;
         ++n;
       }
       if (n == 0) continue;
       const double k = 1.0 / n;
       table.add_row({material, condition, bx, xmean,
                      layer < 0 ? std::string("all") : std::to_string(layer), a * k, d * k, p * k,
-                     rr * k, el * k, c * k, sol * k});
+                     rr * k, el * k, c * k, sol * k, water * k});
     }
   }
   if (!complete) return table.write_unless_shorter(path);

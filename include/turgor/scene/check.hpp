@@ -14,6 +14,7 @@
 #include "turgor/core/error.hpp"
 #include "turgor/materials/materials.hpp"
 #include "turgor/scene/format.hpp"
+#include "turgor/cell/drying.hpp"
 #include "turgor/scene/schema.hpp"
 
 namespace turgor::scene {
@@ -49,7 +50,7 @@ namespace detail {
       bad(dotted(section, field.scene.key), format_double(value), why);
     }
   });
-  const materials::Material m{s.material, s.cell, s.tissue, s.fresh_moisture_dry_basis};
+  const materials::Material m{s.material, s.cell, s.tissue, s.fresh_moisture_dry_basis, s.solids_density};
 
   if (s.states.empty()) bad("states", "[]", "valid range: at least one state");
   for (std::size_t i = 0; i < s.states.size(); ++i)
@@ -96,6 +97,19 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
 /// Checks every value; throws SceneError.
 [[nodiscard]] inline materials::Material to_material(const Scene& s) {
   return detail::check(s, "scene", {});
+}
+
+/// Calls `f(method)` with the scene's drying reading as its policy object (cell/drying.hpp).
+/// The method's mass rule holds the apple's X0 and solids density; a program applies each
+/// material's own with materials::for_material.
+template <class F>
+decltype(auto) with_drying_method(const Scene& s, F&& f) {
+  switch (s.method) {
+    case Method::osmotic: return f(OsmoticDrying{});
+    case Method::fixed_mass: return f(FixedMassDrying{});
+    case Method::water_content: break;
+  }
+  return f(WaterContentDrying{});
 }
 
 }  // namespace turgor::scene

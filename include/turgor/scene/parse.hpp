@@ -245,7 +245,7 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
     const auto m = method_from_name(r.string(*n, "method"));
     if (!m)
       r.fail(*n, "method",
-             "unknown method " + detail::quote(r.string(*n, "method")) + "; valid: osmotic, fixed_mass");
+             "unknown method " + detail::quote(r.string(*n, "method")) + "; valid: water_content, osmotic, fixed_mass");
     s.method = *m;
   }
   if (const toml::node* n = root.get("states")) {

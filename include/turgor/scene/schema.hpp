@@ -63,14 +63,14 @@ class SceneError : public Error {
 namespace scene {
 
 /// Drying method of the dried states (cell/drying.hpp).
-enum class Method { osmotic, fixed_mass };
+enum class Method { water_content, osmotic, fixed_mass };
 /// Shape of the tissue: the paper's 23 cells, a rows x columns block, or explicit positions.
 enum class LayoutKind { paper, block, positions };
 /// Wall particles per cell by name: coarse 48, paper 96, fine 192.
 enum class Resolution { coarse, paper, fine };
 
 [[nodiscard]] constexpr std::string_view name(Method m) noexcept {
-  return m == Method::osmotic ? "osmotic" : "fixed_mass";
+  return m == Method::water_content ? "water_content" : m == Method::osmotic ? "osmotic" : "fixed_mass";
 }
 [[nodiscard]] constexpr std::string_view name(LayoutKind k) noexcept {
   return k == LayoutKind::paper ? "paper" : k == LayoutKind::block ? "block" : "positions";
@@ -82,6 +82,7 @@ enum class Resolution { coarse, paper, fine };
   return r == Resolution::coarse ? 48 : r == Resolution::paper ? 96 : 192;
 }
 [[nodiscard]] constexpr std::optional<Method> method_from_name(std::string_view s) noexcept {
+  if (s == "water_content") return Method::water_content;
   if (s == "osmotic") return Method::osmotic;
   if (s == "fixed_mass") return Method::fixed_mass;
   return std::nullopt;
@@ -139,14 +140,15 @@ inline void set_preset(Scene& s, std::string_view material, int wall_particles);
 }  // namespace detail
 
 /// Everything a run needs. Default: apple at the paper's resolution, the 23-cell tissue, the
-/// paper's case-hardening profile, states 1.0 .. 0.3, osmotic drying; each program adjusts
+/// paper's case-hardening profile, states 1.0 .. 0.3, the water-content drying reading; each program adjusts
 /// these built-in defaults before applying a file. [cell] and [tissue] are in SI.
 struct Scene {
   std::string material = "apple";
-  Method method = Method::osmotic;
+  Method method = Method::water_content;
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};  ///< boundary X/X0, each in (0, 1]
   CellParameters cell;                ///< [cell], SI
   double fresh_moisture_dry_basis = 0;  ///< [cell] X0 [kg water / kg solids]
+  double solids_density = 0;            ///< [cell] rho_s [kg m^-3] of the dry solids
   TissueParameters tissue;            ///< [tissue], SI
   LayoutSection layout;
   std::vector<double> case_hardening{CaseHardeningProfile{}.fractions};
@@ -158,12 +160,16 @@ struct Scene {
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 
-/// The [cell] key that is not a CellParameters field: the material's fresh moisture.
-inline constexpr std::array<Field<Scene>, 1> scene_fields{{
+/// The [cell] keys that are not CellParameters fields: the material's fresh moisture and solids density.
+inline constexpr std::array<Field<Scene>, 2> scene_fields{{
     {.name = "fresh_moisture_dry_basis", .member = &Scene::fresh_moisture_dry_basis,
      .symbol = "X0", .unit = "kg/kg", .range = range::positive(),
      .meaning = "fresh moisture content, kg water per kg solids",
      .scene = {"fresh_moisture_kg_per_kg", "kg/kg"}},
+    {.name = "solids_density", .member = &Scene::solids_density, .symbol = "rho_s",
+     .unit = "kg/m^3", .range = range::positive(),
+     .meaning = "density of the dry solids (ideal-shrinkage volume rule of water_content)",
+     .scene = {"solids_density_kg_per_m3", "kg/m^3"}},
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
@@ -214,7 +220,7 @@ struct KeyDoc {
 inline constexpr std::array<KeyDoc, 11> other_keys{{
     {"", "material", "string",
      "preset the [cell] and [tissue] values start from: apple | potato | carrot | grape"},
-    {"", "method", "string", "drying method: osmotic | fixed_mass"},
+    {"", "method", "string", "drying reading: water_content (default) | osmotic | fixed_mass"},
     {"", "states", "array of floats", "boundary X/X0 of the states, each in (0, 1]",
      "At least one. The fresh state 1.0 is always run first, then the others from wettest to driest"},
     {"", "resolution", "string",
@@ -330,6 +336,7 @@ inline void set_preset(Scene& s, std::string_view material, int wall_particles) 
   s.cell = m.cell;
   s.tissue = m.tissue;
   s.fresh_moisture_dry_basis = m.fresh_moisture_dry_basis;
+  s.solids_density = m.solids_density;
   s.written.values.clear();
 }
 

@@ -26,6 +26,7 @@ struct CellTermContext {
   double inverse_height;    ///< 1 / Z [1/m]
   double perimeter;         ///< wall polygon perimeter [m]
   double area;              ///< |wall polygon area| [m^2]
+  double orientation;       ///< +1 for a counter-clockwise wall, -1 for a clockwise one
   std::span<const double> pressure_term;    ///< P/rho^2 per fluid particle (A.10)
   std::span<const double> inverse_density;  ///< 1/rho per fluid particle (A.11)
 

@@ -4,8 +4,22 @@
 ///
 ///   dm_i/dt = -(A_c L_p rho_i / n_f) (P_i + Pi)
 ///
-/// A_c = P Z + 2A the cylinder's surface (transfer/osmotic.hpp). P_i is the particle's own
-/// pressure when `osmosis_per_particle` is set, the cell's mean pressure otherwise.
+/// A_c = P Z + 2A the cylinder's surface (transfer/osmotic.hpp). P_i is the gauge pressure
+/// (absolute minus P_amb): the particle's own when `osmosis_per_particle` is set, the cell's
+/// mean otherwise.
+///
+/// With the state's `outflow_only` (the water-content reading, cell/drying.hpp) A.18 is a
+/// one-way valve driven by the cell's mean gauge pressure: dm_i/dt = min(0, the rate above with
+/// P_i = mean). It acts on the mean, not per particle, because the density of single particles
+/// scatters about rho0 at the wall; a per-particle valve would let out the mass of every
+/// particle above rho0 and never take it back, and so drain a cell that is on average below
+/// -Pi (docs/decisions.md "A one-way valve"). The valve is also quasi-static: its rate is
+/// scaled by 1 / (1 + KE_f / (1e-5 E_ref)), KE_f the fluid's kinetic energy and E_ref =
+/// P_T0 A Z the relaxation's energy scale, so it acts on the equilibrium pressure and not on
+/// the pressure peaks of the transient after a state change (a taut cell at P = 0.4 P_T(x)
+/// lost 1.9 % of its water through them without the gate); at a converged state (KE_f < 1e-6
+/// E_ref) the gate is above 0.9, and it changes no equilibrium.
+#include <algorithm>
 #include <cstddef>
 
 #include "turgor/terms/context.hpp"
@@ -21,25 +35,38 @@ struct Osmosis {
   const double* pressure;
   double surface;            ///< A_c [m^2]
   double osmotic_potential;  ///< Pi [Pa]
-  double mean_pressure;      ///< driving pressure unless per particle [Pa]
+  double ambient;            ///< P_amb [Pa]
+  double mean_pressure;      ///< mean absolute pressure, driving unless per particle [Pa]
   int fluid_count;
   bool per_particle;
+  bool outflow_only;
+  double gate;               ///< the valve's quasi-static gate in (0, 1]; 1 without the valve
 
   [[nodiscard]] static Osmosis make(const CellTermContext& c) {
     const FluidParticles& f = c.fluid;
     const std::size_t nf = f.size();
+    const bool valve = c.state.outflow_only;
+    const bool per_particle = c.parameters.osmosis_per_particle && !valve;
     double mean = 0.0;
-    if (!c.parameters.osmosis_per_particle) {
+    if (!per_particle) {
       for (std::size_t i = 0; i < nf; ++i) mean += f.pressure[i];
       mean /= static_cast<double>(nf);
     }
+    double gate = 1.0;
+    if (valve) {
+      double ke = 0.0;
+      for (std::size_t i = 0; i < nf; ++i) ke += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
+      const double e_ref = c.parameters.turgor * c.area * c.height;
+      gate = 1.0 / (1.0 + ke / (1e-5 * e_ref));
+    }
     return {OsmoticMassTransfer(c.state.permeability), f.density.data(), f.pressure.data(),
-            cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential, mean,
-            static_cast<int>(nf), c.parameters.osmosis_per_particle};
+            cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential,
+            c.parameters.ambient_pressure, mean, static_cast<int>(nf), per_particle, valve, gate};
   }
   [[nodiscard]] TURGOR_ALWAYS_INLINE double mass_rate(std::size_t i) const noexcept {
-    const double p_i = per_particle ? pressure[i] : mean_pressure;
-    return law.mass_rate(surface, density[i], p_i, osmotic_potential, fluid_count);
+    const double p_i = (per_particle ? pressure[i] : mean_pressure) - ambient;
+    const double rate = law.mass_rate(surface, density[i], p_i, osmotic_potential, fluid_count);
+    return outflow_only ? gate * std::min(0.0, rate) : rate;
   }
 };
 
