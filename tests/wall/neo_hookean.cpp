@@ -4,6 +4,7 @@
 
 #include "../support/approx.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "turgor/wall/concepts.hpp"
@@ -28,6 +29,19 @@ TEST_CASE("f(1.10) = 0.358 with alpha from A.3 (0.479 with alpha = 1)") {
   const turgor::NeoHookeanWall plain(1.0, 1.0, 1.0, 1.0);
   CHECK(plain.strain_function(1.1) == turgor::test::approx(0.479).epsilon(2e-3));
   CHECK(w.tension(1.1) == turgor::test::approx(w.strain_function(1.1)));
+}
+
+TEST_CASE("below lambda = 1 A.2 uses the alpha of the height law (Z = Z0, alpha = 1/lambda)") {
+  // The height law's own alpha, Z / (lambda Z0), put into A.2's f = lambda - 1/(alpha^2 lambda^5):
+  // the spring and the height then describe one wall on both sides of lambda = 1.
+  const turgor::NeoHookeanWall w(1.0, 1.0, 1.0);
+  const turgor::WallIncompressibleHeight height{};
+  for (double lambda : {0.5, 0.76, 0.9, 0.999, 1.0, 1.05, 1.3}) {
+    const double alpha = height.height(lambda, 1.0) / lambda;
+    CHECK(w.strain_function(lambda) ==
+          turgor::test::approx(lambda - 1.0 / (alpha * alpha * std::pow(lambda, 5))).epsilon(1e-12).scale(1.0));
+  }
+  CHECK(w.strain_function(0.76) == turgor::test::approx(0.76 - 1.0 / std::pow(0.76, 3)));
 }
 
 TEST_CASE("analytic stiffness equals a finite difference of the tension") {

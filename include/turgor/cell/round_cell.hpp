@@ -35,8 +35,9 @@ struct RoundCellState {
   const double l0 = p.hexagon_perimeter / n;           // undeformed segment length L0
   const double k_wc = p.contraction_rigidity / l0;     // A.8 stiffness (docs/parameters.md)
   const double beta = p.beta;
-  const auto spring = [&](double lambda) {             // A.2 with alpha^2 from A.3
-    const double alpha2 = 0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / std::pow(lambda, 6)));
+  const auto spring = [&](double lambda) {             // A.2 with alpha^2 from A.3 (1/lambda^2 below 1)
+    const double alpha2 = lambda < 1.0 ? 1.0 / (lambda * lambda)
+                                       : 0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / std::pow(lambda, 6)));
     return p.shear_modulus * p.height * p.wall_thickness * (lambda - 1.0 / (alpha2 * std::pow(lambda, 5)));
   };
   const double chord = 2.0 * std::sin(pi / n);

@@ -8,6 +8,12 @@
 /// L current and L0 undeformed segment length [m], alpha the out-of-plane stretch of A.3
 /// (beta = 0.5). The force acts along the segment; positive = tension. f(1) = 0, and with
 /// alpha from A.3 f(1.10) = 0.358 (with alpha = 1 it would be 0.479).
+///
+/// For lambda < 1 the height law holds Z = Z0 (A.17 with docs/model.md §5.5), that is
+/// alpha lambda = 1, and A.2 takes the same alpha = 1/lambda: f = lambda - 1/lambda^3. With A.3's
+/// alpha below 1 the wall's height and its spring would describe two different walls (12 % less
+/// compressive force at lambda = 0.76). Both branches meet at lambda = 1 with f = 0 and
+/// f' = 4.
 #include <cmath>
 
 #include "turgor/core/error.hpp"
@@ -27,8 +33,9 @@ class NeoHookeanWall {
     detail::require_in_closed("beta (A.3)", beta, 0.0, 1.0);
   }
 
-  /// f(lambda) = lambda - 1/(alpha^2 lambda^5) (dimensionless).
+  /// f(lambda) = lambda - 1/(alpha^2 lambda^5) (dimensionless); alpha = 1/lambda below 1.
   [[nodiscard]] double strain_function(double lambda) const noexcept {
+    if (lambda < 1.0) return lambda - 1.0 / (lambda * lambda * lambda);
     const double a = out_of_plane_stretch(lambda, beta_);
     const double l2 = lambda * lambda;
     return lambda - 1.0 / (a * a * l2 * l2 * lambda);
@@ -37,6 +44,7 @@ class NeoHookeanWall {
   /// df/dlambda (analytic).
   [[nodiscard]] double strain_function_derivative(double lambda) const noexcept {
     const double l2 = lambda * lambda;
+    if (lambda < 1.0) return 1.0 + 3.0 / (l2 * l2);
     const double l6 = l2 * l2 * l2;
     const double s = std::sqrt(beta_ * beta_ - 4.0 * (beta_ - 1.0) / l6);
     const double a2 = 0.5 * (beta_ + s);
