@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.20)
 if(NOT TARGET turgor::turgor)
   project(turgor_tutorial LANGUAGES CXX)
-  find_package(turgor 0.2 CONFIG REQUIRED)
+  find_package(turgor 0.3 CONFIG REQUIRED)
 endif()
 foreach(name 01_kernel 02_relax_cell 03_dry_cell 04_tissue 05_custom_term)
   add_executable(tutorial_${name} ${name}.cpp)

@@ -43,9 +43,10 @@ CellStateRow measure_cell_state(const CellT& cell, double x, std::size_t steps, 
   r.imposed_turgor = cell.state().turgor;
   r.fluid = measure_fluid(cell, rule);
   // Young-Laplace: mean wall tension against P R Z with R the equivalent radius; empty when
-  // the state imposes no turgor (the fixed-mass reading), where the law does not apply.
+  // the state imposes no turgor (the fixed-mass reading) or the wall is not round (solidity
+  // below 0.995: a wrinkled cell), where the law of a circle does not apply.
   const double load = r.mean_pressure * 0.5 * r.shape.feret_diameter * cell.height();
-  if (cell.state().turgor > 0.0) r.laplace_ratio = cell.mean_wall_tension() / load;
+  if (cell.state().turgor > 0.0 && r.shape.solidity >= 0.995) r.laplace_ratio = cell.mean_wall_tension() / load;
   r.dt = dt;
   r.height = cell.height();
   r.steps = steps;
