@@ -2,9 +2,11 @@
 """Check the paper's trend findings T1-T18 (docs/validation.md §6) and the water-content
 reading's acceptance bounds against case_hardening_study outputs.
 
-Usage: /usr/bin/python3 scripts/findings.py DIR [DIR ...]
+Usage: /usr/bin/python3 scripts/findings.py DIR [DIR ...] [--extra DIR]
 Each DIR is a case_hardening_study output folder (summary.csv, study.csv); several folders are
-merged (e.g. one run per material, or an extra uniform state). Prints Markdown tables: the
+merged (e.g. one run per material). An --extra folder only supplies uniform states for the
+comparison of the case-hardened centre cell with a uniform tissue at the centre's own X/X0
+(e.g. --states 1.0,0.8,0.6,0.475 for the paper's profile at 0.3). Prints Markdown tables: the
 fluid bounds per state, each finding with its numbers and whether it holds, and apple against
 the Gala end-point. Comparisons use the driest common boundary state (0.3 by default).
 """
@@ -25,13 +27,20 @@ def load(dirs):
 
 
 def close(a, b):
-    return abs(float(a) - b) < 1e-9
+    return abs(float(a) - b) < 1e-6
 
 
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    summary, cells = load(sys.argv[1:])
+    args = sys.argv[1:]
+    extra = []
+    if "--extra" in args:
+        i = args.index("--extra")
+        extra = args[i + 1:i + 2]
+        args = args[:i] + args[i + 2:]
+    summary, cells = load(args)
+    extra_cells = load(extra)[1] if extra else []
     materials = sorted({r["material"] for r in summary})
     xs = sorted({float(r["x_over_x0_boundary"]) for r in summary})
     x = min(xs)
@@ -88,10 +97,11 @@ def main():
         rows.append((f"T3/T4 {m}: C/C0 ~ 1, |R/R0 - 1| and |EL/EL0 - 1| of order 0.05",
                      f"C/C0 {c_:.3f}, R/R0 {r_:.3f}, EL/EL0 {el:.3f}",
                      abs(c_ - 1) <= 0.1 and abs(r_ - 1) <= 0.1 and abs(el - 1) <= 0.1))
-        if x_mid is not None:
-            e_mid, e_end = a(m, key="EL_EL0", at=x_mid), a(m, key="EL_EL0")
-            rows.append((f"T6 {m}: elongation rises mainly in the final stage",
-                         f"EL/EL0 {e_mid:.3f} at {x_mid:.3g}, {e_end:.3f} at {x:.3g}", e_end - 1 > 2 * (e_mid - 1) and e_end > 1))
+        seq_el = [(v, a(m, key="EL_EL0", at=v)) for v in sorted(xs, reverse=True)]
+        rates = [(seq_el[i + 1][1] - seq_el[i][1]) / (seq_el[i][0] - seq_el[i + 1][0]) for i in range(len(seq_el) - 1)]
+        if len(rates) >= 2:
+            rows.append((f"T6 {m}: elongation rises mainly in the final stage (rate dEL/d(-X/X0) per interval)",
+                         ", ".join(f"{r:.2f}" for r in rates), rates[-1] == max(rates) and rates[-1] > 0))
     rows.append(("T7-T11 temperature, bulk shrinkage, porosity, carrot core", "not modelled (no temperature, no tissue outline metric, no intercellular space)", None))
     rows.append(("T12 ripe grape turgor < 0.1 MPa", "input (grape preset 80 kPa)", None))
     if have("grape", "apple", "potato"):
@@ -132,9 +142,11 @@ def main():
         centre = group(m, "case_hardened", x, {2})
         if centre:
             cx = float(centre[0]["x_over_x0_cell"])
-            same = [v for v in xs if abs(v - cx) < 1e-6]
-            if same:
-                uc = group(m, "uniform", same[0])
+            uc = group(m, "uniform", cx) or [c for c in extra_cells if c["material"] == m and c["condition"] == "uniform"
+                                              and close(c["x_over_x0_boundary"], cx)]
+            for c in extra_cells:
+                fresh.setdefault((c["material"], c["condition"], c["cell_id"]), c) if close(c["x_over_x0_boundary"], 1.0) else None
+            if uc:
                 rows.append((f"T16 {m}: case-hardened centre cell (X/X0 {cx:.3g}) against a uniform tissue at {cx:.3g}",
                              f"solidity {float(centre[0]['solidity']):.3f} vs uniform mean {mean(uc, 'solidity'):.3f}; "
                              f"R/R0 {float(centre[0]['roundness']) / float(fresh[(m, 'case_hardened', centre[0]['cell_id'])]['roundness']):.3f} "

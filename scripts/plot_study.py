@@ -106,14 +106,17 @@ def parameter_figure(folder, material, summary):
     fig, axes = plt.subplots(2, 3, figsize=(11, 6.5))
     for ax, (key, label) in zip(axes.flat, PANELS):
         for condition, style in (("uniform", "o-"), ("case_hardened", "s--")):
-            pts = sorted((float(r["x_over_x0_mean"]), float(r[key])) for r in summary
+            # against the water the cells actually hold (the mean water_mass_ratio: X/X0 unless the
+            # valve let water out), or the tissue-average X/X0 for tables without it
+            water = "water_mass_ratio" if summary and "water_mass_ratio" in summary[0] else "x_over_x0_mean"
+            pts = sorted((float(r[water]), float(r[key])) for r in summary
                          if r["material"] == material and r["condition"] == condition and r["layer"] == "all")
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=condition.replace("_", " "))
         if material == "apple":
             ax.axhline(APPLE_END[key], color="#b03030", ls=":", lw=1.2,
                        label="Gala, end of drying (X/X0 not stated)")
-        ax.set_xlabel("tissue-average X/X0")
+        ax.set_xlabel("tissue-mean water W/W0")
         ax.set_ylabel(label)
         ax.set_xlim(1.02, 0.2)
         ax.grid(alpha=0.3)
