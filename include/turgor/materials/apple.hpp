@@ -53,9 +53,9 @@ inline constexpr double apple_fresh_stretch = 1.10;
   // CALIBRATED (docs/parameters.md §6, scripts in docs/drying_methods.md): K = 6 MPa, the smallest
   // of 3, 6 and 10 MPa for which the water-content apple cell at 96 wall particles keeps
   // max |rho/rho0 - 1| <= 3 % in every state (3 MPa: 3.8-6.5 % at X/X0 = 0.3, in the layer next to
-  // the wall; 6 MPa: 1.7-2.3 %; 10 MPa: 1.3 %, but transients then let 0.7 % of the water out
-  // through the valve at X/X0 = 0.8). It costs nothing: the acoustic step (7-14 ns) stays above
-  // the wall's (1.6-8 ns). Earlier: 3 MPa kept the change for 0.2 MPa below 1 %.
+  // the wall; 6 MPa: 1.7-2.3 %; 10 MPa: 1.3-1.8 %, but its X/X0 = 0.8 state sloshed for 274,500
+  // steps and let 4 % of the water out through the valve). It costs nothing: the acoustic step
+  // (7-14 ns) stays above the wall's (1.6-8 ns). Earlier: 3 MPa kept the change for 0.2 MPa below 1 %.
   p.compression_modulus = 6.0e6;
   // FOUND (qualitative): "higher viscosity compared to water"; 0.05 Pa s chosen (TRIAL).
   p.viscosity = 0.05;

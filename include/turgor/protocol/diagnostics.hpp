@@ -12,6 +12,7 @@
 ///    from every fluid particle (geometry/void_fraction.hpp, raster step a quarter spacing);
 ///  - min_absolute_pressure: the smallest fluid pressure, P_amb included [Pa]: below 0 the
 ///    fluid is in tension.
+#include <cmath>
 #include <span>
 
 #include "turgor/core/types.hpp"
@@ -39,9 +40,8 @@ template <class CellT, class MassRule>
   d.density_error = cell.density_error();
   d.fluid_fill = cell.fluid_fill();
   const auto& f = cell.fluid();
-  double volume = 0.0;
-  for (std::size_t i = 0; i < f.size(); ++i) volume += f.mass[i] / f.density[i];
-  const double spacing = geometry::mean_spacing(volume / cell.height(), f.size());
+  // The fluid's area sum(m/rho)/Z, which fluid_fill already holds over the wall's area.
+  const double spacing = geometry::mean_spacing(d.fluid_fill * std::abs(cell.polygon_area()), f.size());
   d.void_fraction = geometry::void_fraction(std::span<const Vec2>(cell.wall().position),
                                             std::span<const Vec2>(f.position), spacing);
   d.min_absolute_pressure = cell.min_absolute_pressure();

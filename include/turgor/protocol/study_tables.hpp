@@ -26,9 +26,9 @@
 #include "turgor/core/types.hpp"
 #include "turgor/geometry/polygon.hpp"
 #include "turgor/io/csv.hpp"
-#include "turgor/protocol/diagnostics.hpp"
 #include "turgor/io/vtk.hpp"
 #include "turgor/io/xyz.hpp"
+#include "turgor/protocol/diagnostics.hpp"
 #include "turgor/tissue/tissue.hpp"
 
 namespace turgor::protocol {

@@ -11,10 +11,10 @@
 #include <string>
 #include <string_view>
 
+#include "turgor/cell/drying.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/materials/materials.hpp"
 #include "turgor/scene/format.hpp"
-#include "turgor/cell/drying.hpp"
 #include "turgor/scene/schema.hpp"
 
 namespace turgor::scene {

@@ -47,18 +47,17 @@ struct Osmosis {
     const std::size_t nf = f.size();
     const bool valve = c.state.outflow_only;
     const bool per_particle = c.parameters.osmosis_per_particle && !valve;
-    double mean = 0.0;
+    // One pass for the mean pressure (unless per particle) and, for the valve, the fluid's
+    // kinetic energy (valve implies the mean).
+    double mean = 0.0, ke = 0.0;
     if (!per_particle) {
-      for (std::size_t i = 0; i < nf; ++i) mean += f.pressure[i];
+      for (std::size_t i = 0; i < nf; ++i) {
+        mean += f.pressure[i];
+        if (valve) ke += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
+      }
       mean /= static_cast<double>(nf);
     }
-    double gate = 1.0;
-    if (valve) {
-      double ke = 0.0;
-      for (std::size_t i = 0; i < nf; ++i) ke += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
-      const double e_ref = c.parameters.turgor * c.area * c.height;
-      gate = 1.0 / (1.0 + ke / (1e-5 * e_ref));
-    }
+    const double gate = valve ? 1.0 / (1.0 + ke / (1e-5 * c.parameters.turgor * c.area * c.height)) : 1.0;
     return {OsmoticMassTransfer(c.state.permeability), f.density.data(), f.pressure.data(),
             cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential,
             c.parameters.ambient_pressure, mean, static_cast<int>(nf), per_particle, valve, gate};
