@@ -388,3 +388,40 @@ TEST_CASE("degenerate input throws") {
   const std::vector<Vec2> nearly = {Vec2(0.1, 0.2), Vec2(0.4, 0.5), Vec2(0.7, 0.8)};
   CHECK_THROWS_AS((void)g::measure(nearly), turgor::ParameterError);
 }
+
+TEST_CASE("fold_count: 0 for convex outlines, k for k lobes pressed in, grid roughness ignored") {
+  using turgor::geometry::fold_count;
+  const auto outline = [](int n, auto radius) {
+    std::vector<Vec2> p;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * turgor::pi * i / n;
+      const double r = radius(t);
+      p.emplace_back(r * std::cos(t), r * std::sin(t));
+    }
+    return p;
+  };
+  CHECK(fold_count(outline(96, [](double) { return 1.0; })) == 0);
+  for (int k : {3, 4, 5, 7}) {
+    // r = 1 - 0.6 cos^2(k t / 2): k dents at r = 0.4, inside the chord between neighbouring lobe
+    // tips (at distance cos(pi/k) >= 0.5 from the centre), so each is one pocket of the hull.
+    const auto p = outline(192, [k](double t) { return 1.0 - 0.6 * std::pow(std::cos(0.5 * k * t), 2); });
+    CHECK(fold_count(p) == k);
+    // Reversed orientation: the same folds.
+    std::vector<Vec2> q(p.rbegin(), p.rend());
+    CHECK(fold_count(q) == k);
+  }
+  // Alternate vertices 0.5 % of the radius in: 48 reflex vertices, no fold deeper than 2 %.
+  const auto rough = outline(96, [](double t) {
+    const int i = static_cast<int>(std::lround(t / (2.0 * turgor::pi) * 96));
+    return i % 2 ? 0.995 : 1.0;
+  });
+  CHECK(turgor::geometry::concave_vertex_count(rough) > 0);
+  CHECK(fold_count(rough) == 0);
+  // A single dent of 5 % of the diameter counts at the default depth, not at 6 %.
+  const auto dent = outline(96, [](double t) { return 1.0 - 0.1 * std::exp(-std::pow((t - 1.0) / 0.15, 2)); });
+  CHECK(fold_count(dent) == 1);
+  CHECK(fold_count(dent, 0.06) == 0);
+  CHECK(turgor::geometry::measure(dent).folds == 1);
+  CHECK_THROWS_AS((void)fold_count(dent, 0.0), turgor::ParameterError);
+  CHECK_THROWS_AS((void)fold_count(dent, 1.0), turgor::ParameterError);
+}

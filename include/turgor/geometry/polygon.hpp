@@ -303,6 +303,42 @@ struct EllipseFit {
   return count;
 }
 
+/// Number of folds (wrinkles) of an outline: the pockets between it and its convex hull that
+/// are deeper than `depth_fraction` times the equivalent diameter sqrt(4A/pi). Each hull edge
+/// spans a run of outline vertices; a run whose farthest vertex lies more than that depth
+/// inside the edge's line is one fold. A convex outline has 0; an outline with k lobes pressed
+/// in has k. The depth threshold keeps grid-scale roughness (a vertex a fraction of a spacing
+/// off the hull) from counting: the default 2 % is, at 96 wall particles, about a third of a
+/// particle spacing of a fresh cell. Throws for fewer than 3 vertices, zero area or a
+/// depth_fraction outside (0, 1).
+[[nodiscard]] inline int fold_count(PolygonView poly, double depth_fraction = 0.02) {
+  const double a = std::abs(detail::checked_signed_area(poly));
+  if (!(depth_fraction > 0.0 && depth_fraction < 1.0))
+    throw ParameterError("fold depth fraction", depth_fraction, "(0, 1)");
+  const double depth = depth_fraction * std::sqrt(4.0 * a / pi);
+  const std::vector<Vec2> hull = convex_hull(poly);
+  if (hull.size() < 3) return 0;
+  // Outline vertices that are hull vertices, in outline order.
+  const std::size_t n = poly.size();
+  std::vector<std::size_t> on_hull;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::find(hull.begin(), hull.end(), poly[i]) != hull.end()) on_hull.push_back(i);
+  if (on_hull.size() < 2) return 0;
+  int folds = 0;
+  for (std::size_t h = 0; h < on_hull.size(); ++h) {
+    const std::size_t i0 = on_hull[h];
+    const std::size_t i1 = on_hull[(h + 1) % on_hull.size()];
+    const Vec2 e = poly[i1] - poly[i0];
+    const double len = e.norm();
+    if (!(len > 0.0)) continue;
+    double deepest = 0.0;
+    for (std::size_t i = (i0 + 1) % n; i != i1; i = (i + 1) % n)
+      deepest = std::max(deepest, std::abs(cross(e, poly[i] - poly[i0])) / len);
+    if (deepest > depth) ++folds;
+  }
+  return folds;
+}
+
 /// Point-in-polygon test by the even-odd (crossing-number) rule with half-open edges: a
 /// horizontal ray from `point` towards +x is intersected with every edge, counting an edge
 /// only when exactly one of its end points lies strictly above the point. For a simple polygon
@@ -337,6 +373,7 @@ struct ShapeMetrics {
   double compactness;     ///< feret_diameter / major
   double solidity;        ///< A / A_convex_hull
   int concave_vertices;   ///< reflex vertex count, eps = 0
+  int folds;              ///< fold_count with its default depth (2 % of the equivalent diameter)
 };
 
 /// Computes every `ShapeMetrics` field, each as defined by the function of the same meaning
@@ -357,7 +394,8 @@ struct ShapeMetrics {
                       e.major / e.minor,
                       d / e.major,
                       std::min(1.0, a / hull_area),
-                      concave_vertex_count(poly)};
+                      concave_vertex_count(poly),
+                      fold_count(poly)};
 }
 
 }  // namespace turgor::geometry

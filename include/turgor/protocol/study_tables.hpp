@@ -108,7 +108,7 @@ inline bool write_study(const std::vector<CellRow>& rows, const std::filesystem:
   io::CsvTable table({"material", "condition", "x_over_x0_boundary", "x_over_x0_cell",
                               "cell_id", "layer", "area_um2", "perimeter_um", "feret_um",
                               "roundness", "elongation", "compactness", "turgor_kpa", "solidity",
-                              "concave_vertices", "converged", "steps", "water_mass_ratio",
+                              "concave_vertices", "folds", "converged", "steps", "water_mass_ratio",
                               "fluid_mass_ratio", "density_error", "fluid_fill", "void_fraction",
                               "min_abs_pressure_kpa", "escaped_fluid", "centroid_x_um", "centroid_y_um"});
   for (const CellRow& r : rows) {
@@ -116,7 +116,7 @@ inline bool write_study(const std::vector<CellRow>& rows, const std::filesystem:
     table.add_row({r.material, r.condition, r.boundary_x, r.cell_x, r.cell_id, r.layer,
                    s.area * 1e12, s.perimeter * 1e6, s.feret_diameter * 1e6, s.roundness,
                    s.elongation, s.compactness, r.turgor_pa * 1e-3, s.solidity, s.concave_vertices,
-                   r.converged, r.steps, r.fluid.water_mass_ratio, r.fluid.fluid_mass_ratio,
+                   s.folds, r.converged, r.steps, r.fluid.water_mass_ratio, r.fluid.fluid_mass_ratio,
                    r.fluid.density_error, r.fluid.fluid_fill, r.fluid.void_fraction,
                    r.fluid.min_absolute_pressure * 1e-3, r.escaped,
                    r.centroid.x() * 1e6, r.centroid.y() * 1e6});
