@@ -175,8 +175,19 @@ class BasicCell {
   void set_wall_mass(double mass) {
     detail::require_positive("wall particle mass [kg]", mass);
     wall_.mass = mass;
-    damping_ = LinearDashpot::from_critical_ratio(params_.damping_ratio, numerics_.wall_stiffness, mass);
+    damping_ = dissipation_ * LinearDashpot::from_critical_ratio(params_.damping_ratio, numerics_.wall_stiffness, mass);
   }
+
+  /// Scales every velocity-dependent force, the wall dashpots (A.4) and the viscosity (A.11),
+  /// by `factor` in [0, 1] (1 = the model). They vanish at rest, so no equilibrium depends on
+  /// them; the quasi-static solver turns them off while it relaxes (its own damping is FIRE's)
+  /// and back on at the end. Not part of a checkpoint.
+  void set_dissipation(double factor) {
+    detail::require_in_closed("dissipation factor", factor, 0.0, 1.0);
+    dissipation_ = factor;
+    damping_ = factor * LinearDashpot::from_critical_ratio(params_.damping_ratio, numerics_.wall_stiffness, wall_.mass);
+  }
+  [[nodiscard]] double dissipation() const noexcept { return dissipation_; }
 
   /// Records the current (relaxed fresh) state as the reference of every later state.
   void set_fresh_reference() {
@@ -350,7 +361,8 @@ class BasicCell {
     return CellTermContext{params_,        numerics_,       state_,          fresh_,
                            fluid_,         length_scale_,   damping_,        h_,
                            height_,        1.0 / height_,   perimeter,       std::abs(signed_area),
-                           signed_area < 0.0 ? -1.0 : 1.0,  pressure_term_, inverse_density_};
+                           signed_area < 0.0 ? -1.0 : 1.0,  pressure_term_, inverse_density_,
+                           dissipation_};
   }
 
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.
@@ -374,6 +386,7 @@ class BasicCell {
   std::vector<Vec2> stored_fluid_acceleration_, stored_wall_acceleration_;  // PredictorLeapfrog
   std::vector<double> stored_density_rate_, stored_mass_rate_;
   double damping_ = 0.0;
+  double dissipation_ = 1.0;
   double initial_diameter_ = 0.0;
   double height_ = 0.0;
   double previous_height_ = 0.0;

@@ -29,6 +29,9 @@ struct CellTermContext {
   double orientation;       ///< +1 for a counter-clockwise wall, -1 for a clockwise one
   std::span<const double> pressure_term;    ///< P/rho^2 per fluid particle (A.10)
   std::span<const double> inverse_density;  ///< 1/rho per fluid particle (A.11)
+  /// Factor on every velocity-dependent force (A.4 dashpots, A.11 viscosity): 1 always, except
+  /// while the quasi-static solver relaxes (BasicCell::set_dissipation).
+  double dissipation = 1.0;
 
   [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh.segment_lengths.empty(); }
 };

@@ -116,6 +116,14 @@ class BasicTissue {
   void stop_motion() noexcept {
     for (CellType& c : cells_) c.stop_motion();
   }
+  /// Scales every velocity-dependent force of the tissue, the pectin dashpots and every cell's
+  /// (BasicCell::set_dissipation), by `factor` in [0, 1].
+  void set_dissipation(double factor) {
+    detail::require_in_closed("dissipation factor", factor, 0.0, 1.0);
+    dissipation_ = factor;
+    for (CellType& c : cells_) c.set_dissipation(factor);
+  }
+  [[nodiscard]] double dissipation() const noexcept { return dissipation_; }
   /// Current length of every pectin bond [m], in bond order.
   [[nodiscard]] std::vector<double> bond_lengths() const {
     std::vector<double> l;
@@ -282,7 +290,8 @@ class BasicTissue {
   }
   /// gamma_p of the pectin dashpot between a particle of `a` and one of `b` [N s/m].
   [[nodiscard]] double pectin_damping(const CellType& a, const CellType& b) const noexcept {
-    return PectinDashpot::damping(tissue_.pectin_damping_ratio, pectin_stiffness_, a.wall().mass, b.wall().mass);
+    return PectinDashpot::damping(dissipation_ * tissue_.pectin_damping_ratio, pectin_stiffness_, a.wall().mass,
+                                  b.wall().mass);
   }
   [[nodiscard]] double reference_wall_stiffness() const noexcept {
     return cells_.front().numerics().wall_stiffness;
@@ -307,6 +316,7 @@ class BasicTissue {
   double pectin_stiffness_ = 0.0;
   double contact_strength_ = 0.0;
   double boundary_x_ = 1.0;
+  double dissipation_ = 1.0;
   std::size_t steps_ = 0;
 };
 
@@ -320,7 +330,7 @@ void BasicTissue<Policies, TP>::compute_rates() {
                                     : std::sqrt(std::abs(cells_[i].polygon_area()) / fresh_area_[i]);
     wall_mass_[i] = cells_[i].wall().mass;
   }
-  const TissueTermContext ctx{bonds_, scale_, wall_mass_, pectin_stiffness_, tissue_.pectin_damping_ratio,
+  const TissueTermContext ctx{bonds_, scale_, wall_mass_, pectin_stiffness_, dissipation_ * tissue_.pectin_damping_ratio,
                               contact_strength_, tissue_.pectin_thickness};
   detail::tissue_bond_pass(cells_, std::span<const PectinBond>(bonds_), make_terms<typename TP::bond_terms>(ctx));
   if constexpr (TP::contact_terms::size > 0) {
