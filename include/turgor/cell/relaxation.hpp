@@ -54,12 +54,15 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stop_token>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
+#include "turgor/cell/quasi_static.hpp"
 #include "turgor/cell/time_step.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/core/error.hpp"
@@ -75,7 +78,19 @@ struct RelaxationProgress {
   double area_drift = 0.0;   ///< relative area drift over the window (inf until a window exists)
   double kinetic_energy = 0.0;  ///< KE / E_ref
   std::size_t max_steps = 0;
+  double force_residual = NAN;    ///< rms force residual (residual criterion only)
+  double pressure_balance = NAN;  ///< pressure-balance residual (residual criterion only)
 };
+
+/// Which solver relax() uses (file comment).
+enum class RelaxationSolver {
+  dynamic,       ///< the time-accurate step (Policies::integrator), optional kinetic damping
+  quasi_static,  ///< FIRE on the same step, heavier wall particles (cell/quasi_static.hpp)
+};
+
+[[nodiscard]] constexpr std::string_view name(RelaxationSolver s) noexcept {
+  return s == RelaxationSolver::dynamic ? "dynamic" : "quasi_static";
+}
 
 struct RelaxationSettings {
   std::size_t max_steps = 400000;       ///< step cap
@@ -87,7 +102,23 @@ struct RelaxationSettings {
   double dt_factor = 1.0;               ///< dt = dt_factor * stable dt (recomputed periodically)
   std::size_t dt_update_interval = 100; ///< steps between stable-dt updates
   double fixed_dt = 0.0;                ///< if > 0, use this dt and never update it [s]
-  std::size_t kinetic_damping_interval = 0;  ///< steps between kinetic-damping samples; 0 = off
+  std::size_t kinetic_damping_interval = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
+  RelaxationSolver solver = RelaxationSolver::dynamic;
+  /// Residual criterion (cell/quasi_static.hpp): converged when the rms force residual is
+  /// below this, the pressure balance below `pressure_tolerance` and KE/E_ref below
+  /// `kinetic_energy_tolerance`. 0 selects the area-drift criterion instead (dynamic only).
+  double force_tolerance = 0.0;
+  double pressure_tolerance = 1e-3;     ///< pressure balance allowed (residual criterion)
+  /// Quasi-static: every wall particle's inertia times this while relaxing (its mass is put
+  /// back at the end; no equilibrium depends on it). 0: chosen so that the wall's spring and
+  /// dashpot limits reach the fluid's acoustic one, at most `max_wall_inertia`. Measured on
+  /// the coarse apple tissue (docs/solver.md): the fresh inflation took 31k steps with 0 and
+  /// over 100k with 1, but a wrinkling dried state 72k with 0 and 39k with 1, because its
+  /// slow fold modes carry the wall's inertia. 1 by default; the programs use 0 for fresh
+  /// states.
+  double wall_inertia = 1.0;
+  double max_wall_inertia = 100.0;
+  FireSettings fire{};                  ///< quasi-static: FIRE's parameters
   // --- guards (file comment; docs/decisions.md "Guards") ---------------------------------
   std::size_t guard_interval = 10;      ///< steps between NaN, kinetic-energy and density checks; 0 = off
   std::size_t escape_interval = 100;    ///< steps between escape checks (O(n_f n_w)); 0 = off
@@ -130,6 +161,11 @@ struct RelaxationReport {
   double area_drift = 0.0;
   double kinetic_energy = 0.0;  ///< KE / E_ref
   std::size_t kinetic_damping_resets = 0;  ///< velocity resets by kinetic damping
+  RelaxationSolver solver = RelaxationSolver::dynamic;
+  std::size_t fire_resets = 0;   ///< quasi-static: FIRE's velocity resets (P <= 0)
+  std::size_t move_capped = 0;   ///< quasi-static: steps shortened by FIRE's move cap
+  double wall_inertia = 1.0;     ///< quasi-static: the wall-inertia factor used
+  EquilibriumResiduals residuals{};  ///< at the last check (computed at every check)
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
   double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
@@ -151,6 +187,26 @@ inline void validate(const RelaxationSettings& s) {
   detail::require_in_half_open("dt_factor", s.dt_factor, 0.0, 10.0);
   if (s.dt_update_interval == 0) throw ParameterError("dt_update_interval", 0, "[1, inf)");
   detail::require_non_negative("fixed_dt [s]", s.fixed_dt);
+  detail::require_non_negative("force_tolerance", s.force_tolerance);
+  if (s.solver == RelaxationSolver::quasi_static) {
+    if (!(s.force_tolerance > 0.0))
+      throw ParameterError("force_tolerance (the quasi-static solver needs the residual criterion)",
+                           s.force_tolerance, "(0, inf)");
+    detail::require_non_negative("wall_inertia", s.wall_inertia);
+    if (!(s.max_wall_inertia >= 1.0) || !std::isfinite(s.max_wall_inertia))
+      throw ParameterError("max_wall_inertia", s.max_wall_inertia, "[1, inf)");
+    detail::require_in_half_open("fire.dt_max (/ stable dt)", s.fire.dt_max, 0.0, 10.0);
+    detail::require_in_half_open("fire.dt_min (/ stable dt)", s.fire.dt_min, 0.0, s.fire.dt_max);
+    detail::require_in_closed("fire.dt_start (/ stable dt)", s.fire.dt_start, s.fire.dt_min, s.fire.dt_max);
+    detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
+    detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
+    detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
+    detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
+    detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
+    if (!(s.fire.dt_grow >= 1.0) || !std::isfinite(s.fire.dt_grow))
+      throw ParameterError("fire.dt_grow", s.fire.dt_grow, "[1, inf)");
+  }
+  if (s.force_tolerance > 0.0) detail::require_positive("pressure_tolerance", s.pressure_tolerance);
   if (s.guard_interval > 0) {
     detail::require_positive("max_density_error", s.max_density_error);
     detail::require_positive("max_kinetic_energy (KE/E_ref)", s.max_kinetic_energy);
@@ -171,15 +227,70 @@ template <class CellT>
   return std::abs(cell.parameters().turgor) * (pi * d0 * d0 / 4.0) * cell.parameters().height;
 }
 
-/// Relaxes `cell` in its current state. See the file comment for the criteria.
+namespace detail {
+
+/// The quasi-static solver's changes to a system while it relaxes, undone by restore() or the
+/// destructor: every wall particle's mass times `inertia` (gamma follows the mass,
+/// set_wall_mass) and every velocity-dependent force times `dissipation` (set_dissipation).
+/// Neither changes an equilibrium.
+template <class S>
+class QuasiStaticScope {
+ public:
+  QuasiStaticScope(S& system, double inertia, double dissipation) : system_(system) {
+    previous_dissipation_ = system_.dissipation();
+    for_each_cell_mut(system_, [&](auto& c) { masses_.push_back(c.wall().mass); });
+    active_ = true;
+    std::size_t i = 0;
+    if (inertia != 1.0) for_each_cell_mut(system_, [&](auto& c) { c.set_wall_mass(masses_[i++] * inertia); });
+    system_.set_dissipation(dissipation);
+  }
+  ~QuasiStaticScope() { restore(); }
+  QuasiStaticScope(const QuasiStaticScope&) = delete;
+  QuasiStaticScope& operator=(const QuasiStaticScope&) = delete;
+  void restore() {
+    if (!active_) return;
+    system_.set_dissipation(previous_dissipation_);
+    std::size_t i = 0;
+    for_each_cell_mut(system_, [&](auto& c) { c.set_wall_mass(masses_[i++]); });
+    active_ = false;
+  }
+
+ private:
+  S& system_;
+  std::vector<double> masses_;
+  double previous_dissipation_ = 1.0;
+  bool active_ = false;
+};
+
+/// The quasi-static wall-inertia factor of `s` for limits `t` (RelaxationSettings::wall_inertia).
+[[nodiscard]] inline double wall_inertia_factor(const RelaxationSettings& s, const TimeStepLimits& t) {
+  if (s.wall_inertia > 0.0) return s.wall_inertia;
+  const double wall = std::min(t.wall_spring, t.dashpot);
+  if (!(wall > 0.0) || !std::isfinite(wall) || !std::isfinite(t.acoustic)) return 1.0;
+  const double f = (t.acoustic / wall) * (t.acoustic / wall);
+  return std::clamp(f, 1.0, s.max_wall_inertia);
+}
+
+}  // namespace detail
+
+/// Relaxes `cell` in its current state. See the file comment for the criteria and solvers.
 template <class CellT>
 RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_token stop = {}) {
   detail::validate(s);
+  const bool quasi_static = s.solver == RelaxationSolver::quasi_static;
+  const bool residual_criterion = s.force_tolerance > 0.0;
   const double e_ref = reference_energy(cell);
   RelaxationReport r;
+  r.solver = s.solver;
+  r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
+  std::optional<detail::QuasiStaticScope<CellT>> scope;
+  if (quasi_static) scope.emplace(cell, r.wall_inertia, s.fire.dissipation);
+  if (quasi_static) cell.stop_motion();  // pseudo-time: the state's velocities mean nothing to it
+  detail::Fire fire(s.fire);
   std::deque<double> areas;  // area at each check, newest last
   const std::size_t window_checks = s.window_steps / s.check_interval;
-  double dt = s.fixed_dt > 0.0 ? s.fixed_dt : s.dt_factor * cell.time_step_limits().stable();
+  double dt_stable = s.fixed_dt > 0.0 ? s.fixed_dt : cell.time_step_limits().stable();
+  double dt = quasi_static ? dt_stable : s.fixed_dt > 0.0 ? s.fixed_dt : s.dt_factor * dt_stable;
   r.min_dt = dt;
   areas.push_back(std::abs(cell.polygon_area()));
   double ke_last_sample = 0.0;  // kinetic damping: KE at the previous sample [J]
@@ -191,9 +302,11 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
       break;
     }
     if (s.fixed_dt <= 0.0 && n % s.dt_update_interval == 0) {
-      dt = r.dt_scale * s.dt_factor * cell.time_step_limits().stable();
-      r.min_dt = std::min(r.min_dt, dt);
+      dt_stable = cell.time_step_limits().stable();
+      if (!quasi_static) dt = r.dt_scale * s.dt_factor * dt_stable;
     }
+    if (quasi_static) dt = fire.before_step(cell, r.dt_scale * s.dt_factor * dt_stable);
+    r.min_dt = std::min(r.min_dt, dt);
     try {
       cell.step(dt);
     } catch (const InstabilityError& e) {
@@ -201,6 +314,8 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     }
     r.time += dt;
     r.steps = n;
+    if (quasi_static && s.fire.project_mass)
+      detail::for_each_cell_mut(cell, [&](auto& c) { detail::project_mass(c); });
     if (s.guard_interval > 0 && n % s.guard_interval == 0) {
       ++r.guard_checks;
       detail::guard_finite(cell, n, dt);
@@ -226,6 +341,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
         ++r.dt_reductions;
         r.dt_scale *= 0.5;
         dt *= 0.5;
+        if (quasi_static) fire.halve();
         r.min_dt = std::min(r.min_dt, dt);
         cell.stop_motion();
         ke_guard_last = 0.0;
@@ -237,7 +353,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
       }
     }
     if (s.escape_interval > 0 && n % s.escape_interval == 0) detail::guard_escape(cell, n, dt);
-    if (s.kinetic_damping_interval > 0 && n % s.kinetic_damping_interval == 0) {
+    if (!quasi_static && s.kinetic_damping_interval > 0 && n % s.kinetic_damping_interval == 0) {
       const double e = cell.kinetic_energy();
       ke_peak = std::max(ke_peak, e);
       if (e < ke_last_sample) {
@@ -264,12 +380,31 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     r.area_drift = full ? std::abs(area - areas.front()) / area : INFINITY;
     r.kinetic_energy = ke;
     r.dt = dt;
-    if (s.observer) s.observer(RelaxationProgress{n, r.time, dt, area, r.area_drift, ke, s.max_steps});
-    if (full && n >= s.min_steps && r.area_drift < s.area_drift_tolerance &&
-        ke < s.kinetic_energy_tolerance) {
+    r.residuals = equilibrium_residuals(cell);
+    if (s.observer) {
+      RelaxationProgress p{n, r.time, dt, area, r.area_drift, ke, s.max_steps};
+      if (residual_criterion) {
+        p.force_residual = r.residuals.force;
+        p.pressure_balance = r.residuals.pressure_balance;
+      }
+      s.observer(p);
+    }
+    const bool balanced = residual_criterion
+                              ? r.residuals.force < s.force_tolerance &&
+                                    r.residuals.pressure_balance < s.pressure_tolerance
+                              : full && r.area_drift < s.area_drift_tolerance;
+    if (n >= s.min_steps && balanced && ke < s.kinetic_energy_tolerance) {
       r.status = RelaxationStatus::converged;
       break;
     }
+  }
+  r.fire_resets = fire.resets();
+  r.move_capped = fire.capped();
+  if (scope) scope->restore();
+  if (quasi_static) {
+    // A quasi-static state is at rest; its pseudo-velocities were FIRE's, not the fluid's.
+    cell.stop_motion();
+    cell.compute_rates();
   }
   r.dt = dt;
   r.limits = cell.time_step_limits();

@@ -1,0 +1,279 @@
+#pragma once
+/// \file
+/// The pieces of the quasi-static solver of relax() (cell/relaxation.hpp): the equilibrium
+/// residuals both solvers are judged by, and FIRE, the minimiser that drives the explicit step
+/// to rest.
+///
+/// **Residuals** (the physical convergence criterion; docs/solver.md):
+///  - force residual: the root mean square over every fluid and wall particle of |m_i a_i|,
+///    the net force on the particle, over the turgor load of one wall segment,
+///    F_ref = |P_T0| Z0 L0 (L0 = hexagon perimeter / n_w, the particle spacing). At rest every
+///    velocity-dependent force (dashpots, viscosity) is zero, so a zero residual is a static
+///    equilibrium of the positions and the densities as they are.
+///  - pressure balance: where A.18 is open (L_p > 0), the drive of the mass transfer, the
+///    cell's mean gauge pressure P minus -Pi, over |P_T0|; for the one-way valve only its
+///    positive part (a slack cell below -Pi is balanced: the valve is shut). The largest over
+///    the cells of a tissue.
+///
+/// **FIRE** (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006; the parameters of FIRE 2.0,
+/// Guenole et al., Comput. Mater. Sci. 175, 109584, 2020), on the system's own leapfrog step.
+/// Before each step, with P = sum_i m_i v_i . a_i the power of the forces:
+///  - P > 0: the velocity turns toward the force, v <- (1 - alpha) v + alpha |v| a / |a|
+///    (norms weighted by the masses, i.e. FIRE in the coordinates sqrt(m) x); after N_delay
+///    such steps in a row dt grows by f_inc up to dt_max and alpha shrinks by f_alpha;
+///  - P <= 0 (the system climbs): every velocity is zeroed, dt shrinks by f_dec (not below
+///    dt_min) and alpha returns to alpha_start.
+/// **Two-way mass transfer as an equilibrium condition.** A.18 with the model's L_p moves
+/// water on the time scale of the whole cell's compliance (the fresh inflation took 56,700
+/// explicit steps at 48 wall particles), and its explicit rate cannot be raised past the
+/// fluid's own limit (time_step.hpp, osmosis). Where A.18 is two-way (L_p > 0, not the valve)
+/// the quasi-static solver therefore also imposes what A.18 tends to, after every step: each
+/// fluid particle's mass and density are scaled by 1 + delta_i, delta_i = -(P_i - (-Pi)) /
+/// (rho_i c_i^2), which brings its gauge pressure to -Pi at the current positions (its volume
+/// m/rho unchanged); with the cell-mean drive (`osmosis_per_particle` off) one delta from the
+/// mean pressure and mean rho c^2 for all. At most 1 % of a particle's mass moves per step.
+/// A.18 itself keeps running in the step; both tend to the same equilibrium. The one-way valve
+/// of the water-content reading is left to A.18 and its kinetic-energy gate, as in dynamics:
+/// projecting it let a taut cell's transient pressure peaks out (a coarse cell at X/X0 = 0.6
+/// lost 0.01 % of its water, which the valve's own gate keeps).
+///
+/// The backstep x <- x - dt v / 2 of FIRE 2.0 is left out: the continuity density (A.14) has
+/// been integrated along the step, and moving the particles back without it would put density
+/// and positions out of step. FIRE needs no energy, only forces, so the non-conservative
+/// terms (the pectin rest length that follows the cells, the continuity density) are allowed;
+/// what it returns is a state with zero net force, not a minimum of anything.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "turgor/protocol/guards.hpp"
+
+namespace turgor {
+
+/// The equilibrium residuals of a cell or tissue (file comment).
+struct EquilibriumResiduals {
+  double force = 0.0;             ///< rms |m a| / (|P_T0| Z0 L0) over all particles
+  double max_force = 0.0;         ///< largest |m a| / (|P_T0| Z0 L0)
+  double pressure_balance = 0.0;  ///< largest (P - (-Pi)) / |P_T0| where A.18 is open (valve: positive part)
+};
+
+namespace detail {
+
+/// Calls f(cell) for every cell of `system` (the system itself when it is one cell), mutable.
+template <class S, class F>
+void for_each_cell_mut(S& system, F&& f) {
+  if constexpr (HasCells<S>) {
+    for (std::size_t i = 0; i < system.size(); ++i) f(system.cell(i));
+  } else {
+    f(system);
+  }
+}
+
+/// The pressure scale of a cell's residuals: |P_T0|, or P_amb (then 1 Pa) for a cell without turgor.
+template <class CellT>
+[[nodiscard]] double residual_pressure_scale(const CellT& c) noexcept {
+  const double pt = std::abs(c.parameters().turgor);
+  if (pt > 0.0) return pt;
+  return std::max(c.parameters().ambient_pressure, 1.0);
+}
+
+/// Mass-weighted sums of a system's motion: P = sum m v.a, sum m v^2, sum m a^2.
+struct MotionSums {
+  double power = 0.0, vv = 0.0, aa = 0.0;
+  double max_v_over_l = 0.0;  ///< largest |v| / L0 [1/s]
+  double max_a_over_l = 0.0;  ///< largest |a| / L0 [1/s^2]
+};
+
+template <class S>
+[[nodiscard]] MotionSums motion_sums(const S& system) {
+  MotionSums s;
+  for_each_guarded_cell(system, [&](std::size_t, const auto& c) {
+    double v2 = 0.0, a2 = 0.0;
+    const auto& f = c.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      s.power += f.mass[i] * f.velocity[i].dot(f.acceleration[i]);
+      s.vv += f.mass[i] * f.velocity[i].squaredNorm();
+      s.aa += f.mass[i] * f.acceleration[i].squaredNorm();
+      v2 = std::max(v2, f.velocity[i].squaredNorm());
+      a2 = std::max(a2, f.acceleration[i].squaredNorm());
+    }
+    const auto& w = c.wall();
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      s.power += w.mass * w.velocity[k].dot(w.acceleration[k]);
+      s.vv += w.mass * w.velocity[k].squaredNorm();
+      s.aa += w.mass * w.acceleration[k].squaredNorm();
+      v2 = std::max(v2, w.velocity[k].squaredNorm());
+      a2 = std::max(a2, w.acceleration[k].squaredNorm());
+    }
+    const double l0 = c.numerics().segment_length;
+    s.max_v_over_l = std::max(s.max_v_over_l, std::sqrt(v2) / l0);
+    s.max_a_over_l = std::max(s.max_a_over_l, std::sqrt(a2) / l0);
+  });
+  return s;
+}
+
+/// v <- cv v + ca a for every particle.
+template <class S>
+void mix_velocities(S& system, double cv, double ca) {
+  for_each_cell_mut(system, [&](auto& c) {
+    auto& f = c.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) f.velocity[i] = cv * f.velocity[i] + ca * f.acceleration[i];
+    auto& w = c.wall();
+    for (std::size_t k = 0; k < w.size(); ++k) w.velocity[k] = cv * w.velocity[k] + ca * w.acceleration[k];
+  });
+}
+
+}  // namespace detail
+
+/// The residuals of `system` at its current rates (file comment).
+template <class S>
+[[nodiscard]] EquilibriumResiduals equilibrium_residuals(const S& system) {
+  EquilibriumResiduals r;
+  double sum2 = 0.0;
+  std::size_t n = 0;
+  detail::for_each_guarded_cell(system, [&](std::size_t, const auto& c) {
+    const double p_scale = detail::residual_pressure_scale(c);
+    const double f_ref = p_scale * c.parameters().height * c.numerics().segment_length;
+    const auto& f = c.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double q = f.mass[i] * f.acceleration[i].norm() / f_ref;
+      sum2 += q * q;
+      r.max_force = std::max(r.max_force, q);
+    }
+    const auto& w = c.wall();
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const double q = w.mass * w.acceleration[k].norm() / f_ref;
+      sum2 += q * q;
+      r.max_force = std::max(r.max_force, q);
+    }
+    n += f.size() + w.size();
+    const auto& st = c.state();
+    if (st.permeability > 0.0) {
+      const double drive = c.mean_pressure() + st.osmotic_potential;
+      const double b = (st.outflow_only ? std::max(0.0, drive) : std::abs(drive)) / p_scale;
+      r.pressure_balance = std::max(r.pressure_balance, b);
+    }
+  });
+  r.force = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
+  return r;
+}
+
+/// FIRE's parameters (file comment; the defaults are FIRE 2.0's, dt in units of the stable
+/// step of the explicit dynamics).
+struct FireSettings {
+  std::size_t delay_steps = 20;   ///< N_delay: P > 0 steps before dt may grow
+  double dt_grow = 1.1;           ///< f_inc
+  double dt_shrink = 0.5;         ///< f_dec
+  double alpha_start = 0.25;      ///< alpha_start
+  double alpha_shrink = 0.99;     ///< f_alpha
+  double dt_max = 1.0;            ///< dt_max / stable dt (FIRE 2.0 uses 10; here 1.5 and 2 kept the
+                                  ///< force residual near 5e-3 with resets, docs/solver.md)
+  double dt_min = 0.02;           ///< dt_min / stable dt
+  double dt_start = 0.2;          ///< first dt / stable dt
+  /// Largest move of any particle in one step, in particle spacings L0 (with |v| dt + |a| dt^2/2,
+  /// both at their largest): the stable-step limits hold for small motions, and the first steps
+  /// after a state change start with the LJ contacts of the rescaled walls deeper than they allow.
+  double max_move = 0.02;
+  /// The mass-transfer projection (file comment): on, and the force residual below which the
+  /// one-way valve may act.
+  bool project_mass = false;
+  /// Factor on the velocity-dependent forces (dashpots, viscosity) while relaxing. They vanish
+  /// at rest; 1 (the default) keeps them. Off (0), the undamped pectin network of a tissue
+  /// kept the force residual near 3e-3 for 100k steps, and a heavier-walled cell found another
+  /// equilibrium (docs/solver.md).
+  double dissipation = 1.0;
+  double valve_residual = 1e-2;
+};
+
+namespace detail {
+
+/// One mass-transfer projection of `cell` (file comment): two-way A.18 only.
+template <class CellT>
+void project_mass(CellT& cell) {
+  const auto& st = cell.state();
+  if (!(st.permeability > 0.0) || st.outflow_only) return;
+  auto& f = cell.fluid();
+  const std::size_t nf = f.size();
+  if (nf == 0) return;
+  const auto& eos = cell.equation_of_state();
+  const double ambient = cell.parameters().ambient_pressure;
+  const auto apply = [&](std::size_t i, double delta) {
+    delta = std::clamp(delta, -0.01, 0.01);
+    f.mass[i] *= 1.0 + delta;
+    f.density[i] *= 1.0 + delta;
+  };
+  if (cell.parameters().osmosis_per_particle) {
+    for (std::size_t i = 0; i < nf; ++i) {
+      const double c = eos.sound_speed(f.density[i]);
+      apply(i, -(f.pressure[i] - ambient + st.osmotic_potential) / (f.density[i] * c * c));
+    }
+    return;
+  }
+  double stiff = 0.0;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double c = eos.sound_speed(f.density[i]);
+    stiff += f.density[i] * c * c;
+  }
+  const double delta = -(cell.mean_pressure() + st.osmotic_potential) / (stiff / static_cast<double>(nf));
+  for (std::size_t i = 0; i < nf; ++i) apply(i, delta);
+}
+
+/// FIRE's state across steps.
+class Fire {
+ public:
+  explicit Fire(const FireSettings& s) : s_(s), alpha_(s.alpha_start) {}
+
+  /// The step to take now, given the stable step `dt_stable` of the dynamics: applies the
+  /// FIRE velocity update to `system` (rates current) and returns dt.
+  template <class S>
+  double before_step(S& system, double dt_stable) {
+    if (scale_ <= 0.0) scale_ = s_.dt_start;
+    const MotionSums m = motion_sums(system);
+    if (m.vv > 0.0) {
+      if (m.power > 0.0) {
+        const double ca = m.aa > 0.0 ? alpha_ * std::sqrt(m.vv / m.aa) : 0.0;
+        mix_velocities(system, 1.0 - alpha_, ca);
+        if (++positive_ > s_.delay_steps) {
+          scale_ = std::min(scale_ * s_.dt_grow, s_.dt_max);
+          alpha_ *= s_.alpha_shrink;
+        }
+      } else {
+        positive_ = 0;
+        ++resets_;
+        scale_ = std::max(scale_ * s_.dt_shrink, s_.dt_min);
+        alpha_ = s_.alpha_start;
+        system.stop_motion();
+      }
+    }
+    double dt = scale_ * dt_stable;
+    // The move cap (FireSettings::max_move): |v| dt + |a| dt^2 / 2 <= max_move L0.
+    const double move = m.max_v_over_l * dt + 0.5 * m.max_a_over_l * dt * dt;
+    if (move > s_.max_move) {
+      const double b = m.max_v_over_l, a = 0.5 * m.max_a_over_l;
+      dt = a > 0.0 ? 2.0 * s_.max_move / (b + std::sqrt(b * b + 4.0 * a * s_.max_move)) : s_.max_move / b;
+      ++capped_;
+    }
+    return dt;
+  }
+  [[nodiscard]] std::size_t resets() const noexcept { return resets_; }
+  /// Steps whose dt the move cap shortened.
+  [[nodiscard]] std::size_t capped() const noexcept { return capped_; }
+  /// Halves the step and restarts the velocity mixing (the kinetic-energy guard's remedy).
+  void halve() noexcept {
+    scale_ = std::max(0.5 * scale_, s_.dt_min);
+    alpha_ = s_.alpha_start;
+    positive_ = 0;
+  }
+
+ private:
+  FireSettings s_;
+  double alpha_;
+  double scale_ = 0.0;
+  std::size_t positive_ = 0;
+  std::size_t resets_ = 0;
+  std::size_t capped_ = 0;
+};
+
+}  // namespace detail
+
+}  // namespace turgor

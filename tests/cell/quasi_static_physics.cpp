@@ -1,0 +1,191 @@
+// The quasi-static solver of relax() (cell/quasi_static.hpp) on one coarse apple cell: it
+// reaches the equilibria the time-accurate dynamics reach, judged by the same residual
+// criterion, and leaves the cell as the model has it (wall mass, dissipation, at rest).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "turgor/cell/cell.hpp"
+#include "turgor/cell/drying.hpp"
+#include "turgor/cell/quasi_static.hpp"
+#include "turgor/cell/relaxation.hpp"
+#include "turgor/cell/round_cell.hpp"
+#include "turgor/materials/apple.hpp"
+
+namespace {
+
+constexpr int wall_particles = 48;
+
+turgor::RelaxationSettings settings(turgor::RelaxationSolver solver) {
+  turgor::RelaxationSettings s;
+  s.solver = solver;
+  s.force_tolerance = 1e-3;
+  s.check_interval = 50;
+  return s;
+}
+
+const turgor::Cell& fresh_cell() {
+  static const turgor::Cell cell = [] {
+    turgor::Cell c(turgor::materials::apple(wall_particles));
+    const auto r = turgor::relax(c, settings(turgor::RelaxationSolver::dynamic));
+    REQUIRE(r.converged());
+    c.set_fresh_reference();
+    return c;
+  }();
+  return cell;
+}
+
+double area_ratio(const turgor::Cell& c) { return std::abs(c.polygon_area()) / c.fresh().area; }
+
+}  // namespace
+
+// The yardstick of "the same equilibrium": continuity-density SPH keeps some memory of the
+// path (the fluid's volume sum m/rho drifts from the wall's area along it), so the dynamics
+// themselves land in slightly different places for different steps. Measured on this cell at
+// the residual criterion below: halving dt moves the fresh area by 2.3e-3 (relative) and A/A0
+// at X/X0 = 0.6 by 3.7e-4; the quasi-static fresh area is 6.9e-3 above the dynamic one
+// (docs/solver.md). Fresh states are therefore held to the analytic round cell, dried ones
+// (each measured against its own fresh state) to the dynamics.
+TEST_CASE("the fresh inflation: quasi-static reaches the round cell at P = P_T0 the dynamics reach") {
+  const turgor::Cell& dynamic = fresh_cell();
+  turgor::Cell qs(turgor::materials::apple(wall_particles));
+  const double mass0 = qs.wall().mass;
+  const auto r = turgor::relax(qs, settings(turgor::RelaxationSolver::quasi_static));
+  REQUIRE(r.converged());
+  CHECK(r.solver == turgor::RelaxationSolver::quasi_static);
+  CHECK(r.residuals.force < 1e-3);
+  CHECK(r.residuals.pressure_balance < 1e-3);
+  const double p_t0 = qs.parameters().turgor;
+  CHECK(std::abs(qs.mean_pressure() - p_t0) < 2e-3 * p_t0);
+  // The analytic round cell at P_T0 (cell/round_cell.hpp), as the dynamic fresh cell is held
+  // to it in cell_physics (within 1 %; the dynamics' own come out 0.5 % below).
+  const auto& p = qs.parameters();
+  const turgor::WallIncompressibleHeight law{};
+  const double radius = turgor::solve_round_cell(p, {p.turgor, 1.0, 0.0}, [&](double l) { return law.height(l, p.height); });
+  const double analytic = turgor::regular_polygon_area(p.wall_particles, radius);
+  MESSAGE("fresh area: quasi-static " << std::abs(qs.polygon_area()) / analytic << ", dynamic "
+                                      << dynamic.fresh().area / analytic << " of the analytic round cell");
+  CHECK(std::abs(std::abs(qs.polygon_area()) / analytic - 1.0) < 0.01);
+  CHECK(qs.shape().solidity > 0.999);
+  // What the solver changed while it ran is back as the model has it, and the cell is at rest.
+  CHECK(qs.wall().mass == mass0);
+  CHECK(qs.dissipation() == 1.0);
+  CHECK(qs.kinetic_energy() == 0.0);
+}
+
+TEST_CASE("a taut dried state (X/X0 = 0.6): the dynamics' equilibrium, the water kept") {
+  const turgor::WaterContentDrying method{};
+  turgor::Cell d = fresh_cell();
+  turgor::Cell q = fresh_cell();
+  turgor::prepare_dried_state(d, 0.6, method);
+  turgor::prepare_dried_state(q, 0.6, method);
+  const auto rd = turgor::relax(d, settings(turgor::RelaxationSolver::dynamic));
+  const auto rq = turgor::relax(q, settings(turgor::RelaxationSolver::quasi_static));
+  REQUIRE(rd.converged());
+  REQUIRE(rq.converged());
+  INFO("dynamic: A/A0 " << area_ratio(d) << " P " << d.mean_pressure() << " steps " << rd.steps
+                         << "; quasi-static: A/A0 " << area_ratio(q) << " P " << q.mean_pressure() << " steps " << rq.steps);
+  CHECK(std::abs(area_ratio(q) - area_ratio(d)) < 1e-3);
+  CHECK(std::abs(q.mean_pressure() - d.mean_pressure()) < 1e-2 * d.parameters().turgor);
+  // Below P_T(x) the valve is shut but for the transient's peaks: the water is the rule's.
+  CHECK(q.total_fluid_mass() / q.fresh().fluid_mass == doctest::Approx(method.mass_rule.ratio(0.6)).epsilon(1e-4));
+}
+
+TEST_CASE("an expelling state (X/X0 = 0.8, P_T = P_T0 x^4): the valve closes at P = P_T(x)") {
+  turgor::WaterContentDrying method{};
+  method.turgor_exponent = 4.0;
+  turgor::Cell q = fresh_cell();
+  turgor::prepare_dried_state(q, 0.8, method);
+  const auto rq = turgor::relax(q, settings(turgor::RelaxationSolver::quasi_static));
+  REQUIRE(rq.converged());
+  const double p_t0 = q.parameters().turgor;
+  CHECK(q.total_fluid_mass() < 0.999 * method.mass_rule.ratio(0.8) * q.fresh().fluid_mass);
+  CHECK(std::abs(q.mean_pressure() - p_t0 * std::pow(0.8, 4.0)) < 2e-3 * p_t0);
+}
+
+TEST_CASE("the mass projection brings each particle's pressure (or the mean) to -Pi at frozen positions") {
+  for (bool per_particle : {true, false}) {
+    CAPTURE(per_particle);
+    turgor::CellParameters p = turgor::materials::apple(wall_particles);
+    p.osmosis_per_particle = per_particle;
+    turgor::Cell c(p);
+    turgor::CellState s = c.state();
+    s.osmotic_potential = -0.95 * p.turgor;  // every particle starts 0.05 P_T0 above it
+    c.set_state(s);
+    const double before = c.mean_pressure() + s.osmotic_potential;
+    REQUIRE(before > 0.04 * p.turgor);
+    const double volume = c.fluid_fill();
+    // 0.05 P_T0 is 0.04 % of the mass at K = 6 MPa: one projection, below the 1 % cap. The
+    // Tait law is linearised, so a second takes the rest.
+    for (int i = 0; i < 2; ++i) {
+      turgor::detail::project_mass(c);
+      c.compute_rates();
+    }
+    const double after = c.mean_pressure() + s.osmotic_potential;
+    CHECK(std::abs(after) < 1e-6 * std::abs(before));
+    CHECK(c.fluid_fill() == doctest::Approx(volume).epsilon(1e-12));  // volumes m/rho kept
+    if (per_particle) {
+      for (double pi : c.fluid().pressure) CHECK(std::abs(pi - p.ambient_pressure + s.osmotic_potential) < 1e-6 * before);
+    }
+  }
+  // The one-way valve is left to A.18: the projection does nothing to it.
+  turgor::Cell c = fresh_cell();
+  turgor::CellState s = c.state();
+  s.osmotic_potential = -0.5 * c.parameters().turgor;
+  s.outflow_only = true;
+  c.set_state(s);
+  const double m = c.total_fluid_mass();
+  turgor::detail::project_mass(c);
+  CHECK(c.total_fluid_mass() == m);
+}
+
+TEST_CASE("the residuals: the pressure balance is the drive of A.18 over P_T0, the valve's positive part") {
+  turgor::Cell c = fresh_cell();
+  const double p_t0 = c.parameters().turgor;
+  turgor::CellState s = c.state();
+  s.osmotic_potential = -0.25 * p_t0;
+  c.set_state(s);
+  const double drive = c.mean_pressure() + s.osmotic_potential;
+  CHECK(turgor::equilibrium_residuals(c).pressure_balance == doctest::Approx(std::abs(drive) / p_t0));
+  s.osmotic_potential = -2.0 * p_t0;
+  s.outflow_only = true;
+  c.set_state(s);
+  CHECK(turgor::equilibrium_residuals(c).pressure_balance == 0.0);
+  s.permeability = 0.0;  // a closed wall: nothing to balance
+  s.outflow_only = false;
+  s.osmotic_potential = -0.25 * p_t0;
+  c.set_state(s);
+  CHECK(turgor::equilibrium_residuals(c).pressure_balance == 0.0);
+  // The force residual: rms and max of |m a| over F_ref = P_T0 Z0 L0.
+  double sum = 0.0, mx = 0.0;
+  const double f_ref = p_t0 * c.parameters().height * c.numerics().segment_length;
+  for (std::size_t i = 0; i < c.fluid().size(); ++i) {
+    const double q = c.fluid().mass[i] * c.fluid().acceleration[i].norm() / f_ref;
+    sum += q * q;
+    mx = std::max(mx, q);
+  }
+  for (const auto& a : c.wall().acceleration) {
+    const double q = c.wall().mass * a.norm() / f_ref;
+    sum += q * q;
+    mx = std::max(mx, q);
+  }
+  const double n = static_cast<double>(c.fluid().size() + c.wall().size());
+  CHECK(turgor::equilibrium_residuals(c).force == doctest::Approx(std::sqrt(sum / n)));
+  CHECK(turgor::equilibrium_residuals(c).max_force == doctest::Approx(mx));
+}
+
+TEST_CASE("quasi-static settings are refused by name") {
+  turgor::Cell c = fresh_cell();
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.force_tolerance = 0.0;
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("force_tolerance"), turgor::ParameterError);
+  s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fire.dt_max = 20.0;
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.dt_max"), turgor::ParameterError);
+  s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fire.dissipation = 2.0;
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.dissipation"), turgor::ParameterError);
+  s = settings(turgor::RelaxationSolver::quasi_static);
+  s.max_wall_inertia = 0.5;
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("max_wall_inertia"), turgor::ParameterError);
+}
