@@ -25,7 +25,7 @@ namespace {
 namespace sc = turgor::scene;
 
 struct Options {  // the command line; the effective values are read back from the scene
-  std::string out = "study", resolution = "paper", method = "osmotic";
+  std::string out = "study", resolution = "paper", method = "water_content", relaxation = "quasi_static";
   std::vector<std::string> materials{"apple", "potato", "carrot", "grape"};
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
   std::size_t max_steps = 400000;
@@ -41,7 +41,7 @@ turgor::protocol::StudyPlan plan_of(const sc::Scene& scene, const std::vector<st
   turgor::protocol::StudyPlan plan;
   plan.out = scene.output.directory;
   plan.states = scene.states;
-  plan.max_steps = static_cast<std::size_t>(scene.relaxation.max_steps);
+  plan.relaxation = sc::relaxation_settings(scene);
   plan.kinetic_damping = static_cast<std::size_t>(scene.relaxation.kinetic_damping);
   plan.resume = resume;
   plan.scene_toml = sc::to_toml(scene);
@@ -50,8 +50,7 @@ turgor::protocol::StudyPlan plan_of(const sc::Scene& scene, const std::vector<st
                               ? scene
                               : sc::parse_scene("material = \"" + name + "\"\n", "--materials", scene);
     const turgor::materials::Material m = sc::to_material(per);
-    plan.materials.push_back({name, m, sc::tissue_layout(per, m), sc::case_hardening_profile(per),
-                              per.relaxation.area_drift_tolerance, per.relaxation.kinetic_energy_tolerance});
+    plan.materials.push_back({name, m, sc::tissue_layout(per, m), sc::case_hardening_profile(per)});
   }
   sc::Scene physics = scene;
   physics.output = {};
@@ -99,11 +98,15 @@ int main(int argc, char** argv) {
       ->delimiter(',')->check(CLI::Range(1e-9, 1.0));
   auto* o_method = app.add_option("--method", opt.method, "drying method")
       ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
+  auto* o_relax = app.add_option("--relaxation", opt.relaxation,
+                                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (leapfrog)")
+      ->check(CLI::IsMember({"quasi_static", "dynamic"}))->capture_default_str();
   auto* o_steps = app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))->capture_default_str();
   auto* o_kd = app.add_option("--kinetic-damping", opt.kinetic_damping,
                  "steps between kinetic-damping samples in the dried states (0 = off)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))->capture_default_str();
+  o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
                                        "DIR/checkpoints are loaded, not recomputed");
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
     if (o_res->count()) scene.cell.wall_particles = opt.resolution == "coarse" ? 48 : opt.resolution == "fine" ? 192 : 96;
     if (o_states->count()) scene.states = opt.states;
     if (o_method->count()) scene.method = *sc::method_from_name(opt.method);
+    if (o_relax->count()) scene.relaxation.solver = *sc::solver_from_name(opt.relaxation);
     if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
     if (o_fig->count()) scene.output.figures = opt.figures;

@@ -6,6 +6,7 @@
 // merged scene and exits, and DIR/scene.toml records the effective scene of each run.
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -46,12 +47,13 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
   std::fprintf(stderr, "single_cell: %zu fluid + %zu wall particles, method %s\n", cell.fluid().size(),
                cell.wall().size(), std::string(Method::name).c_str());
   double x = 1.0;  // the state being relaxed
-  turgor::RelaxationSettings settings;
-  settings.max_steps = static_cast<std::size_t>(scene.relaxation.max_steps);
-  settings.area_drift_tolerance = scene.relaxation.area_drift_tolerance;
-  settings.kinetic_energy_tolerance = scene.relaxation.kinetic_energy_tolerance;
+  turgor::RelaxationSettings settings = turgor::scene::relaxation_settings(scene);
   settings.observer = [&](const turgor::RelaxationProgress& p) {
-    if (p.steps % 10000 == 0)
+    if (p.steps % 10000 != 0) return;
+    if (std::isfinite(p.force_residual))
+      std::fprintf(stderr, "  X/X0 = %.2f  step %7zu  dt %.2f ns  force residual %.2e  pressure balance %.2e  KE %.2e\n",
+                   x, p.steps, p.dt * 1e9, p.force_residual, p.pressure_balance, p.kinetic_energy);
+    else
       std::fprintf(stderr, "  X/X0 = %.2f  step %7zu  dt %.2f ns  area drift %.2e  KE %.2e\n", x, p.steps,
                    p.dt * 1e9, p.area_drift, p.kinetic_energy);
   };
@@ -78,7 +80,12 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
                                           limiting));
     turgor::io::write_vtp(out / ("single_cell_" + tp::state_tag(x) + ".vtp"), turgor::io::cell_poly_data(cell, x, true));
   };
+  // The fresh inflation with the quasi-static solver's heavier wall, the dried states without
+  // (RelaxationSettings::wall_inertia; docs/solver.md).
+  const double dried_inertia = settings.wall_inertia;
+  settings.wall_inertia = 0.0;
   record(protocol.settle(cell, "fresh", "fresh", settings));
+  settings.wall_inertia = dried_inertia;
   (void)protocol.dry_through(
       cell, tp::dried_states(scene.states),
       [&](turgor::Cell& c, double state) {
@@ -106,6 +113,8 @@ int main(int argc, char** argv) {
   std::string scene_file;  // empty: none
   bool print_scene = false;
   std::string method(sc::name(defaults.method));
+  std::string relaxation(turgor::name(defaults.relaxation.solver));
+  double force_tolerance = defaults.relaxation.force_tolerance;
   std::string out = defaults.output.directory;
   int wall_particles = defaults.cell.wall_particles;
   double area_tolerance = defaults.relaxation.area_drift_tolerance, wall_inertia_scale = defaults.cell.wall_inertia_scale;
@@ -116,10 +125,16 @@ int main(int argc, char** argv) {
   CLI::Option* o_method = app.add_option("--method", method, "drying method")
       ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
   CLI::Option* o_out = app.add_option("--out", out, "output directory")->capture_default_str();
+  CLI::Option* o_relax = app.add_option("--relaxation", relaxation,
+                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (leapfrog)")
+      ->check(CLI::IsMember({"quasi_static", "dynamic"}))->capture_default_str();
+  CLI::Option* o_ftol = app.add_option("--force-tolerance", force_tolerance,
+                 "rms net force per particle / (P_T0 Z0 L0) that counts as converged (0: area drift, dynamic only)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   CLI::Option* o_nw = app.add_option("--wall-particles", wall_particles, "wall particles per cell (>= 12)")
       ->check(CLI::Range(12, 100000))->capture_default_str();
   CLI::Option* o_area = app.add_option("--area-tolerance", area_tolerance,
-                 "relative area drift over the 5000-step window that counts as converged")
+                 "relative area drift over the 5000-step window that counts as converged (--force-tolerance 0)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   CLI::Option* o_ke = app.add_option("--ke-tolerance", ke_tolerance,
                  "kinetic energy / (P_T0 A_hex Z0) that counts as converged")
@@ -139,6 +154,8 @@ int main(int argc, char** argv) {
     if (!scene_file.empty()) scene = sc::load_scene(scene_file, defaults);
     if (o_method->count() > 0) scene.method = *sc::method_from_name(method);
     if (o_out->count() > 0) scene.output.directory = out;
+    if (o_relax->count() > 0) scene.relaxation.solver = *sc::solver_from_name(relaxation);
+    if (o_ftol->count() > 0) scene.relaxation.force_tolerance = force_tolerance;
     if (o_nw->count() > 0) scene.cell.wall_particles = wall_particles;
     if (o_area->count() > 0) scene.relaxation.area_drift_tolerance = area_tolerance;
     if (o_ke->count() > 0) scene.relaxation.kinetic_energy_tolerance = ke_tolerance;

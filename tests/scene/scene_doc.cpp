@@ -72,7 +72,7 @@ checkpoints, the scene reader and printer and the tables below all read it.
 
 "Default" is the built-in library default (`turgor::scene::Scene{}`): the apple preset at 96
 wall particles (`materials/apple.hpp`, `docs/parameters.md`). Each program then sets its own
-defaults. `single_cell` uses `method = "fixed_mass"` and `output.directory =
+defaults. `single_cell` uses `output.directory =
 "single_cell_out"`, as `single_cell --print-scene` shows. The other presets' values are
 printed by `--print-scene` with a file that holds only `material = "potato"` (or `carrot`,
 `grape`).
@@ -173,6 +173,16 @@ int main() {
             << cell(sc::detail::scene_range(f)) << " | " << cell(field_column(f)) << " | "
             << cell(f.meaning) << " |\n";
       });
+      bool other = false;
+      for (const sc::KeyDoc& k : sc::other_keys) other = other || k.section == section;
+      if (other) {
+        out << "\n| key | type | default | meaning |\n|---|---|---|---|\n";
+        for (const sc::KeyDoc& k : sc::other_keys) {
+          if (k.section != section) continue;
+          out << "| `" << k.key << "` | " << k.type << " | `" << cell(sc::detail::value_text(defaults, section, k.key))
+              << "` | " << cell(k.meaning) << " |\n";
+        }
+      }
       if (section == "cell")
         out << "\nThe printed scene gives the defaults with every digit (e.g. `hexagon_perimeter_um =\n"
             << sc::detail::format_double(sc::detail::from_si(defaults.cell.hexagon_perimeter, -6))

@@ -7,7 +7,8 @@
 /// boundary states X/X0 from wettest to driest, each state relaxing from the previous
 /// equilibrium (protocol/series.hpp). Every finished state is checkpointed under
 /// DIR/checkpoints and, with `resume`, loaded instead of relaxed (protocol/checkpoints.hpp).
-/// Writes DIR/scene.toml, DIR/study.csv and DIR/summary.csv (protocol/study_tables.hpp: a
+/// Writes DIR/scene.toml, DIR/study.csv, DIR/summary.csv, DIR/relaxations.csv (per state: the
+/// solver, its steps, wall time and residuals) (protocol/study_tables.hpp: a
 /// failed or interrupted run never shortens them) and DIR/snapshots (per condition one .vtp per
 /// state, a .pvd series and an extended-XYZ file). A state that blows up (InstabilityError)
 /// ends its condition, reported, and the study goes on; a stop request ends it after the
@@ -43,19 +44,28 @@ struct StudyMaterial {
   materials::Material material;
   TissueLayout layout;
   CaseHardeningProfile hardened;
-  double area_drift_tolerance = RelaxationSettings{}.area_drift_tolerance;
-  double kinetic_energy_tolerance = RelaxationSettings{}.kinetic_energy_tolerance;
 };
 
 /// Everything a study run needs.
 struct StudyPlan {
+  /// The quasi-static solver with the residual criterion (scene::relaxation_settings' defaults).
+  [[nodiscard]] static RelaxationSettings default_relaxation() {
+    RelaxationSettings r;
+    r.solver = RelaxationSolver::quasi_static;
+    r.force_tolerance = 1e-3;
+    r.check_interval = 50;
+    return r;
+  }
   std::filesystem::path out = "study";
   std::vector<StudyMaterial> materials;
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};  ///< boundary X/X0 (1.0 is always computed)
-  std::size_t max_steps = 400000;                        ///< step cap per state
-  /// Steps between kinetic-damping samples in the dried states (0 = off; relaxation.hpp). On
-  /// the coarse apple tissue it cut the dried states from 119k-142k steps to 28k-43k for the
-  /// same A/A0 within 5e-4 (docs/decisions.md); the fresh inflation keeps plain dynamics.
+  /// Solver, step cap and tolerances of every state (scene::relaxation_settings; the observer
+  /// is the study's own). Quasi-static by default (docs/solver.md).
+  RelaxationSettings relaxation = default_relaxation();
+  /// Steps between kinetic-damping samples in the dried states of the dynamic solver (0 =
+  /// off; relaxation.hpp). On the coarse apple tissue it cut the dried states from 119k-142k
+  /// steps to 28k-43k for the same A/A0 within 5e-4 (docs/decisions.md); the fresh inflation
+  /// keeps plain dynamics.
   std::size_t kinetic_damping = 10;
   bool resume = false;
   std::string scene_toml;                 ///< written to DIR/scene.toml
@@ -124,14 +134,25 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
     current = what;
     progress(what);
   };
+  // DIR/relaxations.csv: how each state was reached (solver, steps, wall time, residuals).
+  io::CsvTable relaxations({"state", "solver", "status", "loaded", "steps", "seconds", "force_residual",
+                            "max_force_residual", "pressure_balance", "kinetic_energy", "fire_resets",
+                            "kinetic_damping_resets", "wall_inertia", "min_dt_ns"});
   protocol.on_state = [&](const std::string& what, const StateOutcome& o) {
     const bool is_fresh = what.ends_with(" fresh");
     ++result.done_states;
     ++(is_fresh ? fresh_done : dried_done);
+    const RelaxationReport& rr = o.report;
+    relaxations.add_row({what, std::string(name(plan.relaxation.solver)), std::string(name(o.status)), o.loaded,
+                         o.steps, o.seconds, rr.residuals.force, rr.residuals.max_force, rr.residuals.pressure_balance,
+                         rr.kinetic_energy, rr.fire_resets, rr.kinetic_damping_resets, rr.wall_inertia, rr.min_dt * 1e9});
+    relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
       return;
     }
+    plan.log(detail::format("    %s: %s after %zu steps, %.1f s\n", what.c_str(), std::string(name(o.status)).c_str(),
+                            o.steps, o.seconds));
     if (o.status == RelaxationStatus::step_cap) plan.log("    " + what + ": " + o.message + "\n");
     ++(is_fresh ? fresh_run_n : dried_run_n);
     (is_fresh ? fresh_seconds : dried_seconds) += o.seconds;
@@ -141,18 +162,25 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
   for (const StudyMaterial& mat : plan.materials) {
     if (result.interrupted) break;
     const std::string& name = mat.name;
-    RelaxationSettings settings;
-    settings.max_steps = plan.max_steps;
-    settings.area_drift_tolerance = mat.area_drift_tolerance;
-    settings.kinetic_energy_tolerance = mat.kinetic_energy_tolerance;
+    RelaxationSettings settings = plan.relaxation;
+    const bool dynamic = settings.solver == RelaxationSolver::dynamic;
     settings.observer = [&](const RelaxationProgress& p) {
-      if (p.steps % 20000 == 0)
+      if (p.steps % 20000 != 0) return;
+      if (std::isfinite(p.force_residual))
+        plan.log(detail::format("    %s: step %zu, dt %.2f ns, force residual %.1e, pressure balance %.1e, KE %.1e\n",
+                                current.c_str(), p.steps, p.dt * 1e9, p.force_residual, p.pressure_balance,
+                                p.kinetic_energy));
+      else
         plan.log(detail::format("    %s: step %zu, dt %.2f ns, area drift %.1e, KE %.1e\n", current.c_str(),
                                 p.steps, p.dt * 1e9, p.area_drift, p.kinetic_energy));
     };
     const Method reading = materials::for_material(method, mat.material);
     Tissue fresh(mat.material.cell, mat.layout, mat.material.tissue);
     settings.kinetic_damping_interval = 0;  // the fresh inflation is a large transient
+    // Quasi-static: the fresh inflation with the wall's inertia raised to the fluid's step
+    // (RelaxationSettings::wall_inertia), the dried states without.
+    const double dried_inertia = settings.wall_inertia;
+    settings.wall_inertia = 0.0;
     const StateOutcome fresh_run = protocol.relax_fresh(fresh, name + "_fresh", name + " fresh", settings);
     if (fresh_run.interrupted()) {
       result.interrupted = true;
@@ -171,7 +199,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
       write_snapshot(fresh, ones, out / "snapshots" / (stem + "_1.00.vtp"), xyz, 1.0);
       series.emplace_back(1.0, stem + "_1.00.vtp");
       Tissue t = fresh;
-      settings.kinetic_damping_interval = plan.kinetic_damping;
+      settings.kinetic_damping_interval = dynamic ? plan.kinetic_damping : 0;
+      settings.wall_inertia = dried_inertia;
       double at = 1.0;
       try {
         const bool finished = protocol.dry_through(

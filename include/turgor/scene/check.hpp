@@ -63,6 +63,9 @@ namespace detail {
     bad("case_hardening.fractions", format_list(s.case_hardening), e.what());
   }
   if (s.output.directory.empty()) bad("output.directory", "\"\"", "must not be empty");
+  if (s.relaxation.solver == RelaxationSolver::quasi_static && !(s.relaxation.force_tolerance > 0.0))
+    bad("relaxation.force_tolerance", format_double(s.relaxation.force_tolerance),
+        "valid range with solver = \"quasi_static\": (0, inf); the area-drift criterion (0) is the dynamic solver's only");
   const LayoutSection& l = s.layout;
   if (l.rows < 1 || l.rows > 1000) bad("layout.rows", std::to_string(l.rows), "valid range: [1, 1000]");
   if (l.columns < 1 || l.columns > 1000)
@@ -97,6 +100,22 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
 /// Checks every value; throws SceneError.
 [[nodiscard]] inline materials::Material to_material(const Scene& s) {
   return detail::check(s, "scene", {});
+}
+
+/// The relaxation settings of the scene's [relaxation] (the caller adds an observer):
+/// solver, step cap, tolerances; with the residual criterion convergence is checked every 50
+/// steps (a check costs one pass over the particles). Kinetic damping is for the caller to set
+/// (the study uses it in dried states only, and only with the dynamic solver).
+[[nodiscard]] inline RelaxationSettings relaxation_settings(const Scene& s) {
+  RelaxationSettings r;
+  r.solver = s.relaxation.solver;
+  r.max_steps = static_cast<std::size_t>(s.relaxation.max_steps);
+  r.force_tolerance = s.relaxation.force_tolerance;
+  r.pressure_tolerance = s.relaxation.pressure_tolerance;
+  r.area_drift_tolerance = s.relaxation.area_drift_tolerance;
+  r.kinetic_energy_tolerance = s.relaxation.kinetic_energy_tolerance;
+  if (r.force_tolerance > 0.0) r.check_interval = 50;
+  return r;
 }
 
 /// Calls `f(method)` with the scene's drying reading as its policy object (cell/drying.hpp).

@@ -266,6 +266,13 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
   if (const toml::node* n = root.get("relaxation")) {
     relaxation = &r.table(*n, "relaxation");
     r.only_known(*relaxation, "relaxation");
+    if (const toml::node* v = relaxation->get("solver")) {
+      const auto sv = solver_from_name(r.string(*v, "relaxation.solver"));
+      if (!sv)
+        r.fail(*v, "relaxation.solver",
+               "unknown solver " + detail::quote(r.string(*v, "relaxation.solver")) + "; valid: quasi_static, dynamic");
+      s.relaxation.solver = *sv;
+    }
   }
   if (cell) r.only_known(*cell, "cell");
   const toml::table* tissue = nullptr;

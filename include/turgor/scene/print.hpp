@@ -25,6 +25,7 @@ namespace detail {
   if (k == "states") return format_list(s.states);
   if (k == "output.directory") return quote(s.output.directory);
   if (k == "output.figures") return s.output.figures ? "true" : "false";
+  if (k == "relaxation.solver") return quote(name(s.relaxation.solver));
   if (k == "layout.kind") return quote(name(s.layout.kind));
   if (k == "layout.rows") return std::to_string(s.layout.rows);
   if (k == "layout.columns") return std::to_string(s.layout.columns);

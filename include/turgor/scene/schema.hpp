@@ -87,6 +87,11 @@ enum class Resolution { coarse, paper, fine };
   if (s == "fixed_mass") return Method::fixed_mass;
   return std::nullopt;
 }
+[[nodiscard]] constexpr std::optional<RelaxationSolver> solver_from_name(std::string_view s) noexcept {
+  if (s == "quasi_static") return RelaxationSolver::quasi_static;
+  if (s == "dynamic") return RelaxationSolver::dynamic;
+  return std::nullopt;
+}
 [[nodiscard]] constexpr std::optional<Resolution> resolution_from_name(std::string_view s) noexcept {
   if (s == "coarse") return Resolution::coarse;
   if (s == "paper") return Resolution::paper;
@@ -111,8 +116,14 @@ struct LayoutSection {
 
 /// [relaxation]: the step cap and convergence tolerances of every state (cell/relaxation.hpp).
 struct RelaxationSection {
+  /// The solver of every equilibrium state: quasi-static (FIRE) by default in every program.
+  RelaxationSolver solver = RelaxationSolver::quasi_static;
   std::int64_t max_steps = static_cast<std::int64_t>(RelaxationSettings{}.max_steps);
-  std::int64_t kinetic_damping = 0;  ///< steps between kinetic-damping samples; 0 = off
+  std::int64_t kinetic_damping = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
+  /// The residual criterion of both solvers (cell/quasi_static.hpp); 0 selects the area drift
+  /// (dynamic only).
+  double force_tolerance = 1e-3;
+  double pressure_tolerance = 1e-3;
   double area_drift_tolerance = RelaxationSettings{}.area_drift_tolerance;
   double kinetic_energy_tolerance = RelaxationSettings{}.kinetic_energy_tolerance;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
@@ -173,7 +184,7 @@ inline constexpr std::array<Field<Scene>, 2> scene_fields{{
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
-inline constexpr std::array<Field<RelaxationSection>, 4> relaxation_fields{{
+inline constexpr std::array<Field<RelaxationSection>, 6> relaxation_fields{{
     {.name = "max_steps", .member = &RelaxationSection::max_steps,
      .range = range::closed(1, 100000000), .meaning = "step cap per state",
      .scene = {"max_steps"}},
@@ -181,9 +192,17 @@ inline constexpr std::array<Field<RelaxationSection>, 4> relaxation_fields{{
      .range = range::closed(0, 1000000),
      .meaning = "steps between kinetic-damping samples in dried states, 0 = off (used by the study)",
      .scene = {"kinetic_damping"}},
+    {.name = "force_tolerance", .member = &RelaxationSection::force_tolerance,
+     .range = range::non_negative(),
+     .meaning = "rms net force per particle / (P_T0 Z0 L0) that counts as converged; 0 = area drift instead (dynamic only)",
+     .scene = {"force_tolerance"}},
+    {.name = "pressure_tolerance", .member = &RelaxationSection::pressure_tolerance,
+     .range = range::positive(),
+     .meaning = "pressure balance |P - (-Pi)| / P_T0 where A.18 is open that counts as converged",
+     .scene = {"pressure_tolerance"}},
     {.name = "area_drift_tolerance", .member = &RelaxationSection::area_drift_tolerance,
      .range = range::positive(),
-     .meaning = "relative area drift over the window that counts as converged",
+     .meaning = "relative area drift over the window that counts as converged (force_tolerance = 0 only)",
      .scene = {"area_drift_tolerance"}},
     {.name = "kinetic_energy_tolerance", .member = &RelaxationSection::kinetic_energy_tolerance,
      .range = range::positive(), .meaning = "KE / (P_T0 A_hex Z0) that counts as converged",
@@ -217,7 +236,7 @@ struct KeyDoc {
   std::string_view more = {};   ///< what docs/scene.md adds to it
 };
 /// Every such key, in printing order. `resolution` is read, never printed (its line is a comment).
-inline constexpr std::array<KeyDoc, 11> other_keys{{
+inline constexpr std::array<KeyDoc, 12> other_keys{{
     {"", "material", "string",
      "preset the [cell] and [tissue] values start from: apple | potato | carrot | grape"},
     {"", "method", "string", "drying reading: water_content (default) | osmotic | fixed_mass"},
@@ -227,6 +246,8 @@ inline constexpr std::array<KeyDoc, 11> other_keys{{
      "\"coarse\" | \"paper\" | \"fine\" sets [cell] wall_particles = 48 | 96 | 192"},
     {"output", "directory", "string", "output folder (created)", "Not empty"},
     {"output", "figures", "boolean", "draw the matplotlib figures"},
+    {"relaxation", "solver", "string",
+     "quasi_static (FIRE, default) | dynamic (time-accurate leapfrog with kinetic damping)"},
     {"layout", "kind", "string",
      "paper (the 23-cell tissue) | block (rows x columns) | positions (the list below)"},
     {"layout", "rows", "integer", "block only: rows, [1, 1000]", "At most 10000 cells"},
