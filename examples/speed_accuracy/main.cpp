@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   app.add_option("--cases", cases_arg, "comma-separated: cell, tissue")->capture_default_str();
   app.add_option("--settings", settings_arg,
                  "comma-separated subset of resolution,kernel,dt_factor,K,tolerance,"
-                 "kinetic_damping,continuation,wall_inertia (default: all; baseline and "
+                 "kinetic_damping,continuation,wall_inertia,relaxation (default: all; baseline and "
                  "reference always run)");
   app.add_option("--cell-base", cell_base, "the single cell's base resolution (wall particles)")
       ->capture_default_str()
@@ -49,16 +49,24 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(24, 1536));
   app.add_option("--max-steps", max_steps, "step cap of every relaxation")->capture_default_str();
+  std::string relaxation = "quasi_static";
+  bool resume = false;
+  app.add_flag("--resume", resume,
+               "continue an interrupted sweep: every state with a checkpoint in DIR/checkpoints is loaded, "
+               "not recomputed (its row's wall_s leaves it out; resumed_states says how many)");
+  app.add_option("--relaxation", relaxation,
+                 "the baseline's and the reference's solver; the 'relaxation' point runs the other")
+      ->check(CLI::IsMember({"quasi_static", "dynamic"}))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const std::set<std::string> known{"resolution", "kernel", "dt_factor", "K", "tolerance",
-                                    "kinetic_damping", "continuation", "wall_inertia"};
+                                    "kinetic_damping", "continuation", "wall_inertia", "relaxation"};
   std::set<std::string> chosen;
   for (const std::string& s : split(settings_arg)) {
     if (!known.contains(s)) {
       std::fprintf(stderr, "speed_accuracy: --settings: unknown setting '%s' (valid: resolution, "
                            "kernel, dt_factor, K, tolerance, kinetic_damping, continuation, "
-                           "wall_inertia)\n", s.c_str());
+                           "wall_inertia, relaxation)\n", s.c_str());
       return 1;
     }
     chosen.insert(s);
@@ -90,7 +98,9 @@ int main(int argc, char** argv) {
     std::size_t total = 0, done = 0;
     std::vector<std::pair<std::string, std::vector<Point>>> plan;
     for (const std::string& c : cases) {
-      plan.emplace_back(c, sweep(c == "cell" ? cell_base : tissue_base, chosen, c == "tissue"));
+      plan.emplace_back(c, sweep(c == "cell" ? cell_base : tissue_base, chosen, c == "tissue",
+                                    relaxation == "dynamic" ? turgor::RelaxationSolver::dynamic
+                                                            : turgor::RelaxationSolver::quasi_static));
       total += plan.back().second.size();
     }
     bool all_converged = true;
@@ -103,14 +113,17 @@ int main(int argc, char** argv) {
                      case_name.c_str(), pt.setting.c_str(), pt.value.c_str(), pt.config.wall_particles);
         const Observer observer = [&](const turgor::RelaxationProgress& p) {
           if (p.steps % 50000 == 0)
-            std::fprintf(stderr, "      step %zu, dt %.2f ns, area drift %.1e, KE %.1e\n", p.steps,
-                         p.dt * 1e9, p.area_drift, p.kinetic_energy);
+            std::fprintf(stderr, "      step %zu, dt %.2f ns, force residual %.1e, KE %.1e\n", p.steps,
+                         p.dt * 1e9, p.force_residual, p.kinetic_energy);
         };
+        const fs::path ckdir = out / "checkpoints" / (case_name + "_" + pt.setting + "_" + pt.value);
+        fs::create_directories(ckdir);
+        const turgor::protocol::CheckpointStore store(ckdir, fingerprint(case_name, pt, max_steps), resume);
         const auto t0 = std::chrono::steady_clock::now();
         Outcome o;
         try {
-          o = case_name == "cell" ? run_with_kernel<CellRun>(pt.config, max_steps, stop, observer)
-                                  : run_with_kernel<TissueRun>(pt.config, max_steps, stop, observer);
+          o = case_name == "cell" ? run_with_kernel<CellRun>(pt.config, max_steps, stop, observer, &store)
+                                  : run_with_kernel<TissueRun>(pt.config, max_steps, stop, observer, &store);
         } catch (const turgor::InstabilityError& e) {
           // A setting that cannot run is a result too: its row says so, the sweep goes on.
           o = Outcome{};

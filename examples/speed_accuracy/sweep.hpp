@@ -32,6 +32,7 @@
 #include <vector>
 
 #include <turgor/materials/materials.hpp>
+#include <turgor/protocol/checkpoints.hpp>
 #include <turgor/protocol/series.hpp>
 #include <turgor/turgor.hpp>
 
@@ -51,6 +52,7 @@ struct Config {
   bool kinetic_damping = true;
   bool continuation = true;
   double wall_inertia = 1.0;
+  turgor::RelaxationSolver relaxation = turgor::RelaxationSolver::quasi_static;
 };
 
 struct Point {
@@ -64,8 +66,12 @@ struct Point {
 /// its settings, fluid escaped the centre cell's wall (escape guard, step 7,100 of the dried
 /// state), and without kinetic damping the tissue's slow fluid sloshing holds KE/E_ref near
 /// 1e-6, ten times the reference's tolerance (docs/speed_accuracy.md).
-std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool tissue) {
-  const Config b{.wall_particles = base};
+std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool tissue,
+                         turgor::RelaxationSolver solver = turgor::RelaxationSolver::quasi_static) {
+  const Config b{.wall_particles = base, .relaxation = solver};
+  const turgor::RelaxationSolver other = solver == turgor::RelaxationSolver::quasi_static
+                                             ? turgor::RelaxationSolver::dynamic
+                                             : turgor::RelaxationSolver::quasi_static;
   std::vector<Point> pts{{"baseline", "paper", b}};
   const auto add = [&](const std::string& s, const std::string& v, auto&& change) {
     if (!settings.empty() && !settings.contains(s)) return;
@@ -90,6 +96,7 @@ std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool t
   add("kinetic_damping", "off", [](Config& c) { c.kinetic_damping = false; });
   add("continuation", "off", [](Config& c) { c.continuation = false; });
   add("wall_inertia", "x4", [](Config& c) { c.wall_inertia = 4.0; });
+  add("relaxation", std::string(turgor::name(other)), [&](Config& c) { c.relaxation = other; });
   pts.push_back({"reference", "all", Config{.wall_particles = 2 * base,
                                             .kernel = "quartic",
                                             .dt_factor = 0.5,
@@ -97,7 +104,8 @@ std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool t
                                             .tolerance_scale = 0.1,
                                             .kinetic_damping = tissue,
                                             .continuation = tissue,
-                                            .wall_inertia = 1.0}});
+                                            .wall_inertia = 1.0,
+                                            .relaxation = solver}});
   return pts;
 }
 
@@ -114,6 +122,7 @@ struct Outcome {
   double a = 0.0, p = 0.0, r = 0.0, solidity = 0.0;
   bool converged = true;
   bool interrupted = false;
+  std::size_t resumed_states = 0;  // loaded from their checkpoints (--resume): wall_s leaves them out
   std::string failure;  // an InstabilityError's message: the run stopped, no metrics
 };
 
@@ -125,10 +134,15 @@ turgor::materials::Material material_for(const Config& c) {
 }
 
 turgor::RelaxationSettings settings_for(const Config& c, std::size_t max_steps) {
+  // The programs' relaxation (scene::relaxation_settings): the residual criterion for both
+  // solvers, every tolerance scaled together.
   turgor::RelaxationSettings s;
+  s.solver = c.relaxation;
   s.max_steps = max_steps;
-  s.area_drift_tolerance *= c.tolerance_scale;
+  s.force_tolerance = 1e-3 * c.tolerance_scale;
+  s.pressure_tolerance *= c.tolerance_scale;
   s.kinetic_energy_tolerance *= c.tolerance_scale;
+  s.check_interval = 50;
   s.dt_factor = c.dt_factor;
   return s;
 }
@@ -139,10 +153,12 @@ std::vector<double> states_for(const Config& c) {
 
 /// The drying protocol (turgor/protocol/series.hpp) for one run: each state's steps are
 /// summed into `out` and a step cap is reported.
-inline turgor::protocol::DryingProtocol protocol_for(std::stop_source& stop, Outcome& out) {
-  turgor::protocol::DryingProtocol p(stop.get_token());
+inline turgor::protocol::DryingProtocol protocol_for(std::stop_source& stop, Outcome& out,
+                                                    const turgor::protocol::CheckpointStore* store) {
+  turgor::protocol::DryingProtocol p(stop.get_token(), store);
   p.on_state = [&out](const std::string&, const turgor::protocol::StateOutcome& o) {
     out.steps += o.steps;
+    if (o.loaded) ++out.resumed_states;
     if (o.status == turgor::RelaxationStatus::step_cap) std::fprintf(stderr, "      %s\n", o.message.c_str());
   };
   return p;
@@ -153,11 +169,16 @@ inline turgor::protocol::DryingProtocol protocol_for(std::stop_source& stop, Out
 template <class System, class Prepare>
 std::optional<std::vector<turgor::geometry::ShapeMetrics>> dry(System& system, const Config& c, std::size_t max_steps,
                                                                std::stop_source& stop, const Observer& observer,
+                                                               const turgor::protocol::CheckpointStore* store,
                                                                Outcome& out, Prepare&& prepare) {
-  const turgor::protocol::DryingProtocol p = protocol_for(stop, out);
+  const turgor::protocol::DryingProtocol p = protocol_for(stop, out, store);
   turgor::RelaxationSettings s = settings_for(c, max_steps);
   s.observer = observer;
+  // As the programs do: the fresh inflation with the quasi-static solver's heavier wall.
+  const double dried_inertia = s.wall_inertia;
+  s.wall_inertia = 0.0;
   const auto fresh_run = p.relax_fresh(system, "fresh", "fresh", s);
+  s.wall_inertia = dried_inertia;
   out.converged = fresh_run.converged() && out.converged;
   out.interrupted = fresh_run.interrupted();
   if (out.interrupted) return std::nullopt;
@@ -167,7 +188,7 @@ std::optional<std::vector<turgor::geometry::ShapeMetrics>> dry(System& system, c
   } else {
     fresh.push_back(system.shape());
   }
-  s.kinetic_damping_interval = c.kinetic_damping ? 10 : 0;
+  s.kinetic_damping_interval = c.kinetic_damping && c.relaxation == turgor::RelaxationSolver::dynamic ? 10 : 0;
   const auto name = [](double x) { return turgor::protocol::state_tag(x); };
   out.interrupted = !p.dry_through(system, states_for(c), prepare, name, name, s,
                                    [&](double, const turgor::protocol::StateOutcome& o) {
@@ -179,11 +200,11 @@ std::optional<std::vector<turgor::geometry::ShapeMetrics>> dry(System& system, c
 
 template <class Policies>
 Outcome run_cell(const Config& c, std::size_t max_steps, std::stop_source& stop,
-                 const Observer& observer) {
+                 const Observer& observer, const turgor::protocol::CheckpointStore* store) {
   Outcome out;
   turgor::BasicCell<Policies> cell(material_for(c).cell);
   const auto reading = turgor::materials::for_material(turgor::WaterContentDrying{}, material_for(c));
-  const auto fresh = dry(cell, c, max_steps, stop, observer, out, [&](auto& s, double x) {
+  const auto fresh = dry(cell, c, max_steps, stop, observer, store, out, [&](auto& s, double x) {
     turgor::prepare_dried_state(s, x, reading);
   });
   if (!fresh) return out;
@@ -197,14 +218,14 @@ Outcome run_cell(const Config& c, std::size_t max_steps, std::stop_source& stop,
 
 template <class Policies>
 Outcome run_tissue(const Config& c, std::size_t max_steps, std::stop_source& stop,
-                   const Observer& observer) {
+                   const Observer& observer, const turgor::protocol::CheckpointStore* store) {
   Outcome out;
   const turgor::materials::Material m = material_for(c);
   const turgor::TissueLayout layout = turgor::paper_tissue_layout(
       turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
   turgor::BasicTissue<Policies> t(m.cell, layout, m.tissue);
   const turgor::CaseHardeningProfile uniform = turgor::CaseHardeningProfile::uniform();
-  const auto fresh = dry(t, c, max_steps, stop, observer, out, [&](auto& s, double x) {
+  const auto fresh = dry(t, c, max_steps, stop, observer, store, out, [&](auto& s, double x) {
     s.prepare_dried_state(x, uniform, turgor::materials::for_material(turgor::WaterContentDrying{}, m));
   });
   if (!fresh) return out;
@@ -219,28 +240,40 @@ Outcome run_tissue(const Config& c, std::size_t max_steps, std::stop_source& sto
   return out;
 }
 
+/// Runs `c` with its kernel; `store` (may be null) checkpoints every finished state of the run
+/// and, resuming, loads it (an interrupted sweep keeps the states it finished).
 template <template <class> class Run>
 Outcome run_with_kernel(const Config& c, std::size_t max_steps, std::stop_source& stop,
-                        const Observer& observer) {
-  if (c.kernel == "quartic") return Run<turgor::DefaultCellPolicies>{}(c, max_steps, stop, observer);
+                        const Observer& observer, const turgor::protocol::CheckpointStore* store = nullptr) {
+  if (c.kernel == "quartic") return Run<turgor::DefaultCellPolicies>{}(c, max_steps, stop, observer, store);
   if (c.kernel == "cubic_spline")
-    return Run<KernelPolicies<turgor::CubicSplineKernel>>{}(c, max_steps, stop, observer);
-  return Run<KernelPolicies<turgor::WendlandC2Kernel>>{}(c, max_steps, stop, observer);
+    return Run<KernelPolicies<turgor::CubicSplineKernel>>{}(c, max_steps, stop, observer, store);
+  return Run<KernelPolicies<turgor::WendlandC2Kernel>>{}(c, max_steps, stop, observer, store);
 }
 template <class P>
 struct CellRun {
-  Outcome operator()(const Config& c, std::size_t n, std::stop_source& s,
-                     const Observer& o) const {
-    return run_cell<P>(c, n, s, o);
+  Outcome operator()(const Config& c, std::size_t n, std::stop_source& s, const Observer& o,
+                     const turgor::protocol::CheckpointStore* store) const {
+    return run_cell<P>(c, n, s, o, store);
   }
 };
 template <class P>
 struct TissueRun {
-  Outcome operator()(const Config& c, std::size_t n, std::stop_source& s,
-                     const Observer& o) const {
-    return run_tissue<P>(c, n, s, o);
+  Outcome operator()(const Config& c, std::size_t n, std::stop_source& s, const Observer& o,
+                     const turgor::protocol::CheckpointStore* store) const {
+    return run_tissue<P>(c, n, s, o, store);
   }
 };
+
+/// What a point's checkpoints must agree on with the run that resumes from them.
+inline turgor::io::CheckpointMetadata fingerprint(const std::string& case_name, const Point& pt, std::size_t max_steps) {
+  const Config& c = pt.config;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "n_w %d kernel %s dt %.17g K %.17g tol %.17g kd %d cont %d wi %.17g relax %s max_steps %zu",
+                c.wall_particles, c.kernel.c_str(), c.dt_factor, c.k_scale, c.tolerance_scale, c.kinetic_damping ? 1 : 0,
+                c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps);
+  return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf}};
+}
 
 struct Row {
   std::string case_name;
@@ -254,7 +287,7 @@ struct Row {
 inline void write_csv(const std::vector<Row>& rows, const fs::path& path, bool complete) {
   turgor::io::CsvTable table({"case", "setting", "value", "wall_s", "steps", "A_A0", "P_P0", "R_R0",
                               "solidity", "err_A", "err_P", "err_R", "err_solidity", "converged",
-                              "wall_particles", "outcome"});
+                              "wall_particles", "relaxation", "resumed_states", "outcome"});
   for (const Row& r : rows) {
     // The reference of the row's case, when it has run (it runs last).
     const Row* ref = nullptr;
@@ -275,7 +308,7 @@ inline void write_csv(const std::vector<Row>& rows, const fs::path& path, bool c
                    value(o.p), value(o.r), value(o.solidity), err(o.a, ref ? ref->outcome.a : 0.0),
                    err(o.p, ref ? ref->outcome.p : 0.0), err(o.r, ref ? ref->outcome.r : 0.0),
                    err(o.solidity, ref ? ref->outcome.solidity : 0.0), o.converged,
-                   r.point.config.wall_particles, outcome});
+                   r.point.config.wall_particles, std::string(turgor::name(r.point.config.relaxation)), o.resumed_states, outcome});
   }
   if (complete) table.write(path);
   else (void)table.write_unless_shorter(path);

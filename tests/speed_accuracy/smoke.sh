@@ -16,13 +16,25 @@ csv="$work/run/speed_accuracy.csv"
 expected='case,setting,value,wall_s,steps,A_A0,P_P0,R_R0,solidity,err_A,err_P,err_R,err_solidity'
 head -1 "$csv" | grep -q "^$expected" || fail "header: $(head -1 "$csv")"
 [ "$(wc -l < "$csv")" -eq 4 ] || fail "expected 3 rows (baseline, continuation off, reference)"
-grep -q '^cell,reference,all,.*,0,0,0,0,true,48,equilibrium$' "$csv" || fail "reference row: $(grep reference "$csv")"
+grep -q '^cell,reference,all,.*,0,0,0,0,true,48,quasi_static,0,equilibrium$' "$csv" || fail "reference row: $(grep reference "$csv")"
 # Every non-reference row carries four errors, not all zero (the runs differ from the reference).
 awk -F, 'NR > 1 && $2 != "reference" { if ($10 == "" || $13 == "" || ($10 + $11 + $12 + $13) == 0) bad = 1 }
          END { exit bad }' "$csv" || fail "a row without errors"
-# A/A0 of the osmotic apple cell at X/X0 = 0.3 lies in the band the single cell gives elsewhere.
+# A/A0 of the water-content apple cell at X/X0 = 0.3 lies in the band the single cell gives elsewhere.
 awk -F, 'NR > 1 { if ($6 < 0.3 || $6 > 0.7) bad = 1 } END { exit bad }' "$csv" || fail "A/A0 out of [0.3, 0.7]"
 find "$work/run" -name '*.tmp*' | grep -q . && fail "temporary file left"
+
+# --resume over the finished sweep loads every state from its checkpoint: the same rows (but
+# for wall_s), each with its resumed states counted, and not one relaxation run again.
+cp "$csv" "$work/first.csv"
+"$exe" --out "$work/run" --cases cell --cell-base 24 --settings continuation --resume 2> "$work/log2" ||
+  fail "--resume: exit $? (log: $work/log2)"
+cols() { cut -d, -f1-3,5-16,18 "$1"; }
+[ "$(cols "$work/first.csv")" = "$(cols "$csv")" ] || fail "--resume changed a row: $(diff <(cols "$work/first.csv") <(cols "$csv"))"
+# Every state loaded: fresh + 4 dried with continuation (baseline), fresh + 1 without (the
+# other two; the cell's reference dries straight to 0.3).
+awk -F, 'NR > 1 { want = ($2 == "baseline") ? 5 : 2; if ($17 != want) bad = 1 } END { exit bad }' "$csv" ||
+  fail "--resume: resumed_states $(cut -d, -f2,17 "$csv" | tr '\n' ' ')"
 
 set +e
 "$exe" --out "$work/bad" --settings resolution,bogus 2> "$work/bad.log"; rc=$?
