@@ -6,7 +6,7 @@
 
 // The version, in one place: CMakeLists.txt reads these three lines.
 #define TURGOR_VERSION_MAJOR 0
-#define TURGOR_VERSION_MINOR 3
+#define TURGOR_VERSION_MINOR 4
 #define TURGOR_VERSION_PATCH 0
 #define TURGOR_STRINGIFY_DETAIL(x) #x
 #define TURGOR_STRINGIFY(x) TURGOR_STRINGIFY_DETAIL(x)
