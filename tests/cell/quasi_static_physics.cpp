@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/cell/drying.hpp"
@@ -86,7 +87,9 @@ TEST_CASE("a taut dried state (X/X0 = 0.6): the dynamics' equilibrium, the water
   INFO("dynamic: A/A0 " << area_ratio(d) << " P " << d.mean_pressure() << " steps " << rd.steps
                          << "; quasi-static: A/A0 " << area_ratio(q) << " P " << q.mean_pressure() << " steps " << rq.steps);
   CHECK(std::abs(area_ratio(q) - area_ratio(d)) < 1e-3);
-  CHECK(std::abs(q.mean_pressure() - d.mean_pressure()) < 1e-2 * d.parameters().turgor);
+  // Near the zero-tension wall the pressure is steep in the area: the dynamics at dt and dt/2
+  // differ by 1 kPa for 3.7e-4 in A/A0, so the 1e-3 allowed above allows about 3 kPa here.
+  CHECK(std::abs(q.mean_pressure() - d.mean_pressure()) < 1.5e-2 * d.parameters().turgor);
   // Below P_T(x) the valve is shut but for the transient's peaks: the water is the rule's.
   CHECK(q.total_fluid_mass() / q.fresh().fluid_mass == doctest::Approx(method.mass_rule.ratio(0.6)).epsilon(1e-4));
 }
@@ -188,4 +191,28 @@ TEST_CASE("quasi-static settings are refused by name") {
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.max_wall_inertia = 0.5;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("max_wall_inertia"), turgor::ParameterError);
+  s = settings(turgor::RelaxationSolver::quasi_static);
+  s.wall_inertia = 0.5;  // a lighter wall than the model's
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("wall_inertia"), turgor::ParameterError);
+  s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fixed_dt = 1e-9;
+  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fixed_dt"), turgor::ParameterError);
+}
+
+TEST_CASE("a step cap under the residual criterion names the residuals that failed; the scope is undone") {
+  turgor::Cell c(turgor::materials::apple(wall_particles));  // the hexagon, far from equilibrium
+  const double mass0 = c.wall().mass;
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.wall_inertia = 0.0;  // auto: heavier while it runs
+  s.max_steps = 200;
+  const auto r = turgor::relax(c, s);
+  CHECK(r.status == turgor::RelaxationStatus::step_cap);
+  CHECK(r.wall_inertia > 1.0);
+  const std::string msg = turgor::outcome_message(r, s);
+  CHECK(msg.find("force residual") != std::string::npos);
+  CHECK(msg.find("pressure balance") != std::string::npos);
+  CHECK(msg.find("area drift") == std::string::npos);
+  CHECK(c.wall().mass == mass0);
+  CHECK(c.dissipation() == 1.0);
+  CHECK(c.kinetic_energy() == 0.0);
 }

@@ -180,8 +180,8 @@ class BasicCell {
 
   /// Scales every velocity-dependent force, the wall dashpots (A.4) and the viscosity (A.11),
   /// by `factor` in [0, 1] (1 = the model). They vanish at rest, so no equilibrium depends on
-  /// them; the quasi-static solver turns them off while it relaxes (its own damping is FIRE's)
-  /// and back on at the end. Not part of a checkpoint.
+  /// them (the quasi-static solver can turn them off while it relaxes, FireSettings::
+  /// dissipation, and puts them back at the end). Not part of a checkpoint: save at 1.
   void set_dissipation(double factor) {
     detail::require_in_closed("dissipation factor", factor, 0.0, 1.0);
     dissipation_ = factor;

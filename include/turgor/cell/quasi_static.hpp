@@ -27,7 +27,8 @@
 /// water on the time scale of the whole cell's compliance (the fresh inflation took 56,700
 /// explicit steps at 48 wall particles), and its explicit rate cannot be raised past the
 /// fluid's own limit (time_step.hpp, osmosis). Where A.18 is two-way (L_p > 0, not the valve)
-/// the quasi-static solver therefore also imposes what A.18 tends to, after every step: each
+/// the quasi-static solver can therefore also impose what A.18 tends to (`project_mass`, off by
+/// default: it moved the fresh coarse cell's area by 0.8 %), after every step: each
 /// fluid particle's mass and density are scaled by 1 + delta_i, delta_i = -(P_i - (-Pi)) /
 /// (rho_i c_i^2), which brings its gauge pressure to -Pi at the current positions (its volume
 /// m/rho unchanged); with the cell-mean drive (`osmosis_per_particle` off) one delta from the
@@ -112,15 +113,25 @@ template <class S>
   return s;
 }
 
-/// v <- cv v + ca a for every particle.
+/// v <- cv v + ca a for every particle; returns the largest |v| / L0 after it [1/s].
 template <class S>
-void mix_velocities(S& system, double cv, double ca) {
+double mix_velocities(S& system, double cv, double ca) {
+  double max_v = 0.0;
   for_each_cell_mut(system, [&](auto& c) {
+    double v2 = 0.0;
     auto& f = c.fluid();
-    for (std::size_t i = 0; i < f.size(); ++i) f.velocity[i] = cv * f.velocity[i] + ca * f.acceleration[i];
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      f.velocity[i] = cv * f.velocity[i] + ca * f.acceleration[i];
+      v2 = std::max(v2, f.velocity[i].squaredNorm());
+    }
     auto& w = c.wall();
-    for (std::size_t k = 0; k < w.size(); ++k) w.velocity[k] = cv * w.velocity[k] + ca * w.acceleration[k];
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      w.velocity[k] = cv * w.velocity[k] + ca * w.acceleration[k];
+      v2 = std::max(v2, w.velocity[k].squaredNorm());
+    }
+    max_v = std::max(max_v, std::sqrt(v2) / c.numerics().segment_length);
   });
+  return max_v;
 }
 
 }  // namespace detail
@@ -182,7 +193,6 @@ struct FireSettings {
   /// kept the force residual near 3e-3 for 100k steps, and a heavier-walled cell found another
   /// equilibrium (docs/solver.md).
   double dissipation = 1.0;
-  double valve_residual = 1e-2;
 };
 
 namespace detail {
@@ -228,11 +238,13 @@ class Fire {
   template <class S>
   double before_step(S& system, double dt_stable) {
     if (scale_ <= 0.0) scale_ = s_.dt_start;
+    just_reset_ = false;
     const MotionSums m = motion_sums(system);
+    double max_v = m.max_v_over_l;  // after the update below
     if (m.vv > 0.0) {
       if (m.power > 0.0) {
         const double ca = m.aa > 0.0 ? alpha_ * std::sqrt(m.vv / m.aa) : 0.0;
-        mix_velocities(system, 1.0 - alpha_, ca);
+        max_v = mix_velocities(system, 1.0 - alpha_, ca);
         if (++positive_ > s_.delay_steps) {
           scale_ = std::min(scale_ * s_.dt_grow, s_.dt_max);
           alpha_ *= s_.alpha_shrink;
@@ -240,16 +252,19 @@ class Fire {
       } else {
         positive_ = 0;
         ++resets_;
+        just_reset_ = true;
         scale_ = std::max(scale_ * s_.dt_shrink, s_.dt_min);
         alpha_ = s_.alpha_start;
         system.stop_motion();
+        max_v = 0.0;
       }
     }
     double dt = scale_ * dt_stable;
-    // The move cap (FireSettings::max_move): |v| dt + |a| dt^2 / 2 <= max_move L0.
-    const double move = m.max_v_over_l * dt + 0.5 * m.max_a_over_l * dt * dt;
+    // The move cap (FireSettings::max_move): |v| dt + |a| dt^2 / 2 <= max_move L0, with the
+    // velocities as FIRE left them.
+    const double move = max_v * dt + 0.5 * m.max_a_over_l * dt * dt;
     if (move > s_.max_move) {
-      const double b = m.max_v_over_l, a = 0.5 * m.max_a_over_l;
+      const double b = max_v, a = 0.5 * m.max_a_over_l;
       dt = a > 0.0 ? 2.0 * s_.max_move / (b + std::sqrt(b * b + 4.0 * a * s_.max_move)) : s_.max_move / b;
       ++capped_;
     }
@@ -258,6 +273,8 @@ class Fire {
   [[nodiscard]] std::size_t resets() const noexcept { return resets_; }
   /// Steps whose dt the move cap shortened.
   [[nodiscard]] std::size_t capped() const noexcept { return capped_; }
+  /// Whether the last before_step zeroed the velocities (P <= 0).
+  [[nodiscard]] bool just_reset() const noexcept { return just_reset_; }
   /// Halves the step and restarts the velocity mixing (the kinetic-energy guard's remedy).
   void halve() noexcept {
     scale_ = std::max(0.5 * scale_, s_.dt_min);
@@ -272,6 +289,7 @@ class Fire {
   std::size_t positive_ = 0;
   std::size_t resets_ = 0;
   std::size_t capped_ = 0;
+  bool just_reset_ = false;
 };
 
 }  // namespace detail

@@ -1,8 +1,15 @@
 #pragma once
 /// \file
-/// Relaxation of a cell to the equilibrium of its current state.
+/// Relaxation of a cell or tissue to the equilibrium of its current state, by one of two
+/// solvers (`RelaxationSettings::solver`, docs/solver.md): `dynamic`, the time-accurate step
+/// with optional kinetic damping, or `quasi_static`, FIRE on the same step
+/// (cell/quasi_static.hpp).
 ///
-/// Converged when, at a check, both
+/// With `force_tolerance` > 0 (the residual criterion, the programs' choice; required by the
+/// quasi-static solver) a state is converged when, at a check, the rms force residual is below
+/// `force_tolerance`, the pressure balance below `pressure_tolerance` (equilibrium_residuals)
+/// and KE/E_ref below `kinetic_energy_tolerance`. With `force_tolerance` = 0 (the library
+/// default) it is converged when, at a check, both
 ///  - the relative drift of the wall-polygon area over the last `window_steps` steps,
 ///    |A(now) - A(now - window)| / A(now), is below `area_drift_tolerance`, and
 ///  - the dimensionless kinetic energy KE / E_ref is below `kinetic_energy_tolerance`, with
@@ -192,9 +199,12 @@ inline void validate(const RelaxationSettings& s) {
     if (!(s.force_tolerance > 0.0))
       throw ParameterError("force_tolerance (the quasi-static solver needs the residual criterion)",
                            s.force_tolerance, "(0, inf)");
-    detail::require_non_negative("wall_inertia", s.wall_inertia);
     if (!(s.max_wall_inertia >= 1.0) || !std::isfinite(s.max_wall_inertia))
       throw ParameterError("max_wall_inertia", s.max_wall_inertia, "[1, inf)");
+    if (!(s.wall_inertia == 0.0 || (s.wall_inertia >= 1.0 && s.wall_inertia <= s.max_wall_inertia)))
+      throw ParameterError("wall_inertia (0 = auto)", s.wall_inertia, "0 or [1, max_wall_inertia]");
+    if (s.fixed_dt > 0.0)
+      throw ParameterError("fixed_dt [s] (the quasi-static solver chooses its own step)", s.fixed_dt, "0");
     detail::require_in_half_open("fire.dt_max (/ stable dt)", s.fire.dt_max, 0.0, 10.0);
     detail::require_in_half_open("fire.dt_min (/ stable dt)", s.fire.dt_min, 0.0, s.fire.dt_max);
     detail::require_in_closed("fire.dt_start (/ stable dt)", s.fire.dt_start, s.fire.dt_min, s.fire.dt_max);
@@ -244,7 +254,12 @@ class QuasiStaticScope {
     if (inertia != 1.0) for_each_cell_mut(system_, [&](auto& c) { c.set_wall_mass(masses_[i++] * inertia); });
     system_.set_dissipation(dissipation);
   }
-  ~QuasiStaticScope() { restore(); }
+  ~QuasiStaticScope() {
+    try {
+      restore();
+    } catch (...) {  // the stored masses were valid: nothing to report from a destructor
+    }
+  }
   QuasiStaticScope(const QuasiStaticScope&) = delete;
   QuasiStaticScope& operator=(const QuasiStaticScope&) = delete;
   void restore() {
@@ -284,8 +299,11 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   r.solver = s.solver;
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
-  if (quasi_static) scope.emplace(cell, r.wall_inertia, s.fire.dissipation);
-  if (quasi_static) cell.stop_motion();  // pseudo-time: the state's velocities mean nothing to it
+  if (quasi_static) {
+    scope.emplace(cell, r.wall_inertia, s.fire.dissipation);
+    cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
+    cell.compute_rates();  // the accelerations with the scope's masses and dissipation
+  }
   detail::Fire fire(s.fire);
   std::deque<double> areas;  // area at each check, newest last
   const std::size_t window_checks = s.window_steps / s.check_interval;
@@ -305,7 +323,10 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
       dt_stable = cell.time_step_limits().stable();
       if (!quasi_static) dt = r.dt_scale * s.dt_factor * dt_stable;
     }
-    if (quasi_static) dt = fire.before_step(cell, r.dt_scale * s.dt_factor * dt_stable);
+    if (quasi_static) {
+      dt = fire.before_step(cell, s.dt_factor * dt_stable);
+      if (fire.just_reset()) ke_guard_last = 0.0;  // growth from rest is not a runaway
+    }
     r.min_dt = std::min(r.min_dt, dt);
     try {
       cell.step(dt);
@@ -337,12 +358,16 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
                               ke_g, bound.str(),
                               "runaway kinetic energy after " + std::to_string(r.dt_reductions) +
                                   " dt halvings (max_dt_reductions): check the parameters");
-        // Reduce dt: halve it, and remove the energy of the growing mode.
+        // Reduce dt: halve it, and remove the energy of the growing mode. FIRE keeps its own
+        // step: it halves that, and may grow it again.
         ++r.dt_reductions;
-        r.dt_scale *= 0.5;
-        dt *= 0.5;
-        if (quasi_static) fire.halve();
-        r.min_dt = std::min(r.min_dt, dt);
+        if (quasi_static) {
+          fire.halve();
+        } else {
+          r.dt_scale *= 0.5;
+          dt *= 0.5;
+          r.min_dt = std::min(r.min_dt, dt);
+        }
         cell.stop_motion();
         ke_guard_last = 0.0;
         ke_last_sample = 0.0;
@@ -420,9 +445,14 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     case RelaxationStatus::converged: msg << "turgor: relaxation converged after " << r.steps << " steps"; break;
     case RelaxationStatus::stopped: msg << "turgor: relaxation stopped on request after " << r.steps << " steps"; break;
     case RelaxationStatus::step_cap:
-      msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps << ": area drift "
-          << r.area_drift << " (tolerance " << s.area_drift_tolerance << "), kinetic energy " << r.kinetic_energy
-          << " (tolerance " << s.kinetic_energy_tolerance << ")";
+      msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps << ": ";
+      if (s.force_tolerance > 0.0)
+        msg << "force residual " << r.residuals.force << " (force_tolerance " << s.force_tolerance
+            << "), pressure balance " << r.residuals.pressure_balance << " (pressure_tolerance "
+            << s.pressure_tolerance << ")";
+      else
+        msg << "area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance << ")";
+      msg << ", kinetic energy " << r.kinetic_energy << " (tolerance " << s.kinetic_energy_tolerance << ")";
       break;
   }
   return msg.str();

@@ -309,8 +309,10 @@ struct EllipseFit {
 /// inside the edge's line is one fold. A convex outline has 0; an outline with k lobes pressed
 /// in has k. The depth threshold keeps grid-scale roughness (a vertex a fraction of a spacing
 /// off the hull) from counting: the default 2 % is, at 96 wall particles, about a third of a
-/// particle spacing of a fresh cell. Throws for fewer than 3 vertices, zero area or a
-/// depth_fraction outside (0, 1).
+/// particle spacing of a fresh cell. It counts pockets, not dents: two dents under one hull
+/// edge, with a ridge between them that does not reach the hull, are one fold, and outline
+/// points exactly on a hull edge do not split it. Throws for fewer than 3 vertices, zero area
+/// or a depth_fraction outside (0, 1).
 [[nodiscard]] inline int fold_count(PolygonView poly, double depth_fraction = 0.02) {
   const double a = std::abs(detail::checked_signed_area(poly));
   if (!(depth_fraction > 0.0 && depth_fraction < 1.0))

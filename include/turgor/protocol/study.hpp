@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <utility>
@@ -143,9 +144,17 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
     ++result.done_states;
     ++(is_fresh ? fresh_done : dried_done);
     const RelaxationReport& rr = o.report;
+    // A state loaded from its checkpoint has no report: its residuals are left empty.
+    const auto measured = [&](double v) -> std::optional<double> {
+      if (o.loaded) return std::nullopt;
+      return v;
+    };
     relaxations.add_row({what, std::string(name(plan.relaxation.solver)), std::string(name(o.status)), o.loaded,
-                         o.steps, o.seconds, rr.residuals.force, rr.residuals.max_force, rr.residuals.pressure_balance,
-                         rr.kinetic_energy, rr.fire_resets, rr.kinetic_damping_resets, rr.wall_inertia, rr.min_dt * 1e9});
+                         o.steps, o.seconds, measured(rr.residuals.force), measured(rr.residuals.max_force),
+                         measured(rr.residuals.pressure_balance), measured(rr.kinetic_energy),
+                         measured(static_cast<double>(rr.fire_resets)),
+                         measured(static_cast<double>(rr.kinetic_damping_resets)), measured(rr.wall_inertia),
+                         measured(rr.min_dt * 1e9)});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");

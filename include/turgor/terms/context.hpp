@@ -30,7 +30,7 @@ struct CellTermContext {
   std::span<const double> pressure_term;    ///< P/rho^2 per fluid particle (A.10)
   std::span<const double> inverse_density;  ///< 1/rho per fluid particle (A.11)
   /// Factor on every velocity-dependent force (A.4 dashpots, A.11 viscosity): 1 always, except
-  /// while the quasi-static solver relaxes (BasicCell::set_dissipation).
+  /// where a caller scales them (BasicCell::set_dissipation, FireSettings::dissipation).
   double dissipation = 1.0;
 
   [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh.segment_lengths.empty(); }
