@@ -80,12 +80,7 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
                                           limiting));
     turgor::io::write_vtp(out / ("single_cell_" + tp::state_tag(x) + ".vtp"), turgor::io::cell_poly_data(cell, x, true));
   };
-  // The fresh inflation with the quasi-static solver's heavier wall, the dried states without
-  // (RelaxationSettings::wall_inertia; docs/solver.md).
-  const double dried_inertia = settings.wall_inertia;
-  settings.wall_inertia = 0.0;
-  record(protocol.settle(cell, "fresh", "fresh", settings));
-  settings.wall_inertia = dried_inertia;
+  record(protocol.settle(cell, "fresh", "fresh", turgor::fresh_inflation_settings(settings)));
   (void)protocol.dry_through(
       cell, tp::dried_states(scene.states),
       [&](turgor::Cell& c, double state) {

@@ -174,11 +174,7 @@ std::optional<std::vector<turgor::geometry::ShapeMetrics>> dry(System& system, c
   const turgor::protocol::DryingProtocol p = protocol_for(stop, out, store);
   turgor::RelaxationSettings s = settings_for(c, max_steps);
   s.observer = observer;
-  // As the programs do: the fresh inflation with the quasi-static solver's heavier wall.
-  const double dried_inertia = s.wall_inertia;
-  s.wall_inertia = 0.0;
-  const auto fresh_run = p.relax_fresh(system, "fresh", "fresh", s);
-  s.wall_inertia = dried_inertia;
+  const auto fresh_run = p.relax_fresh(system, "fresh", "fresh", turgor::fresh_inflation_settings(s));
   out.converged = fresh_run.converged() && out.converged;
   out.interrupted = fresh_run.interrupted();
   if (out.interrupted) return std::nullopt;

@@ -60,16 +60,6 @@ struct EquilibriumResiduals {
 
 namespace detail {
 
-/// Calls f(cell) for every cell of `system` (the system itself when it is one cell), mutable.
-template <class S, class F>
-void for_each_cell_mut(S& system, F&& f) {
-  if constexpr (HasCells<S>) {
-    for (std::size_t i = 0; i < system.size(); ++i) f(system.cell(i));
-  } else {
-    f(system);
-  }
-}
-
 /// The pressure scale of a cell's residuals: |P_T0|, or P_amb (then 1 Pa) for a cell without turgor.
 template <class CellT>
 [[nodiscard]] double residual_pressure_scale(const CellT& c) noexcept {
@@ -117,7 +107,7 @@ template <class S>
 template <class S>
 double mix_velocities(S& system, double cv, double ca) {
   double max_v = 0.0;
-  for_each_cell_mut(system, [&](auto& c) {
+  for_each_guarded_cell(system, [&](std::size_t, auto& c) {
     double v2 = 0.0;
     auto& f = c.fluid();
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -185,8 +175,7 @@ struct FireSettings {
   /// both at their largest): the stable-step limits hold for small motions, and the first steps
   /// after a state change start with the LJ contacts of the rescaled walls deeper than they allow.
   double max_move = 0.02;
-  /// The mass-transfer projection (file comment): on, and the force residual below which the
-  /// one-way valve may act.
+  /// The two-way mass-transfer projection (file comment); off by default.
   bool project_mass = false;
   /// Factor on the velocity-dependent forces (dashpots, viscosity) while relaxing. They vanish
   /// at rest; 1 (the default) keeps them. Off (0), the undamped pectin network of a tissue

@@ -248,10 +248,10 @@ class QuasiStaticScope {
  public:
   QuasiStaticScope(S& system, double inertia, double dissipation) : system_(system) {
     previous_dissipation_ = system_.dissipation();
-    for_each_cell_mut(system_, [&](auto& c) { masses_.push_back(c.wall().mass); });
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) { masses_.push_back(c.wall().mass); });
     active_ = true;
-    std::size_t i = 0;
-    if (inertia != 1.0) for_each_cell_mut(system_, [&](auto& c) { c.set_wall_mass(masses_[i++] * inertia); });
+    if (inertia != 1.0)
+      for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i] * inertia); });
     system_.set_dissipation(dissipation);
   }
   ~QuasiStaticScope() {
@@ -265,8 +265,7 @@ class QuasiStaticScope {
   void restore() {
     if (!active_) return;
     system_.set_dissipation(previous_dissipation_);
-    std::size_t i = 0;
-    for_each_cell_mut(system_, [&](auto& c) { c.set_wall_mass(masses_[i++]); });
+    for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i]); });
     active_ = false;
   }
 
@@ -287,6 +286,25 @@ class QuasiStaticScope {
 }
 
 }  // namespace detail
+
+/// The programs' settings (docs/solver.md): the quasi-static solver with the residual
+/// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
+/// pass over the particles).
+[[nodiscard]] inline RelaxationSettings quasi_static_settings() {
+  RelaxationSettings s;
+  s.solver = RelaxationSolver::quasi_static;
+  s.force_tolerance = 1e-3;
+  s.pressure_tolerance = 1e-3;
+  s.check_interval = 50;
+  return s;
+}
+
+/// `s` for a fresh inflation: the quasi-static solver's wall inertia chosen to match the fluid's
+/// step (wall_inertia = 0), which the dried states do without (RelaxationSettings::wall_inertia).
+[[nodiscard]] inline RelaxationSettings fresh_inflation_settings(RelaxationSettings s) {
+  s.wall_inertia = 0.0;
+  return s;
+}
 
 /// Relaxes `cell` in its current state. See the file comment for the criteria and solvers.
 template <class CellT>
@@ -336,7 +354,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     r.time += dt;
     r.steps = n;
     if (quasi_static && s.fire.project_mass)
-      detail::for_each_cell_mut(cell, [&](auto& c) { detail::project_mass(c); });
+      detail::for_each_guarded_cell(cell, [](std::size_t, auto& c) { detail::project_mass(c); });
     if (s.guard_interval > 0 && n % s.guard_interval == 0) {
       ++r.guard_checks;
       detail::guard_finite(cell, n, dt);

@@ -15,6 +15,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "turgor/core/error.hpp"
 #include "turgor/core/types.hpp"
@@ -26,12 +27,12 @@ namespace turgor::detail {
 template <class T>
 concept HasCells = requires(const T& t) { t.cells(); };
 
-/// Calls f(index, cell) for every cell of `system` (the system itself when it is one cell).
-template <class CellT, class F>
-void for_each_guarded_cell(const CellT& system, F&& f) {
-  if constexpr (HasCells<CellT>) {
-    std::size_t i = 0;
-    for (const auto& c : system.cells()) f(i++, c);
+/// Calls f(index, cell) for every cell of `system` (the system itself when it is one cell);
+/// the cells are as const as `system`.
+template <class S, class F>
+void for_each_guarded_cell(S& system, F&& f) {
+  if constexpr (HasCells<std::remove_const_t<S>>) {
+    for (std::size_t i = 0; i < system.size(); ++i) f(i, system.cell(i));
   } else {
     f(std::size_t{0}, system);
   }

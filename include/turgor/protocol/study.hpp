@@ -49,20 +49,12 @@ struct StudyMaterial {
 
 /// Everything a study run needs.
 struct StudyPlan {
-  /// The quasi-static solver with the residual criterion (scene::relaxation_settings' defaults).
-  [[nodiscard]] static RelaxationSettings default_relaxation() {
-    RelaxationSettings r;
-    r.solver = RelaxationSolver::quasi_static;
-    r.force_tolerance = 1e-3;
-    r.check_interval = 50;
-    return r;
-  }
   std::filesystem::path out = "study";
   std::vector<StudyMaterial> materials;
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};  ///< boundary X/X0 (1.0 is always computed)
   /// Solver, step cap and tolerances of every state (scene::relaxation_settings; the observer
-  /// is the study's own). Quasi-static by default (docs/solver.md).
-  RelaxationSettings relaxation = default_relaxation();
+  /// is the study's own; the fresh state runs with fresh_inflation_settings of it).
+  RelaxationSettings relaxation = quasi_static_settings();
   /// Steps between kinetic-damping samples in the dried states of the dynamic solver (0 =
   /// off; relaxation.hpp). On the coarse apple tissue it cut the dried states from 119k-142k
   /// steps to 28k-43k for the same A/A0 within 5e-4 (docs/decisions.md); the fresh inflation
@@ -186,11 +178,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
     const Method reading = materials::for_material(method, mat.material);
     Tissue fresh(mat.material.cell, mat.layout, mat.material.tissue);
     settings.kinetic_damping_interval = 0;  // the fresh inflation is a large transient
-    // Quasi-static: the fresh inflation with the wall's inertia raised to the fluid's step
-    // (RelaxationSettings::wall_inertia), the dried states without.
-    const double dried_inertia = settings.wall_inertia;
-    settings.wall_inertia = 0.0;
-    const StateOutcome fresh_run = protocol.relax_fresh(fresh, name + "_fresh", name + " fresh", settings);
+    const StateOutcome fresh_run =
+        protocol.relax_fresh(fresh, name + "_fresh", name + " fresh", fresh_inflation_settings(settings));
     if (fresh_run.interrupted()) {
       result.interrupted = true;
       break;
@@ -209,7 +198,6 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
       series.emplace_back(1.0, stem + "_1.00.vtp");
       Tissue t = fresh;
       settings.kinetic_damping_interval = dynamic ? plan.kinetic_damping : 0;
-      settings.wall_inertia = dried_inertia;
       double at = 1.0;
       try {
         const bool finished = protocol.dry_through(

@@ -117,13 +117,13 @@ struct LayoutSection {
 /// [relaxation]: the step cap and convergence tolerances of every state (cell/relaxation.hpp).
 struct RelaxationSection {
   /// The solver of every equilibrium state: quasi-static (FIRE) by default in every program.
-  RelaxationSolver solver = RelaxationSolver::quasi_static;
+  RelaxationSolver solver = quasi_static_settings().solver;
   std::int64_t max_steps = static_cast<std::int64_t>(RelaxationSettings{}.max_steps);
   std::int64_t kinetic_damping = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
   /// The residual criterion of both solvers (cell/quasi_static.hpp); 0 selects the area drift
   /// (dynamic only).
-  double force_tolerance = 1e-3;
-  double pressure_tolerance = 1e-3;
+  double force_tolerance = quasi_static_settings().force_tolerance;
+  double pressure_tolerance = quasi_static_settings().pressure_tolerance;
   double area_drift_tolerance = RelaxationSettings{}.area_drift_tolerance;
   double kinetic_energy_tolerance = RelaxationSettings{}.kinetic_energy_tolerance;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
