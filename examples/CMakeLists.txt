@@ -33,6 +33,8 @@ turgor_add_example(extremes)
 turgor_add_example(speed_accuracy)
 # Drying in time: water transport between cells with a mechanical equilibrium per step (docs/transport.md).
 turgor_add_example(drying_in_time)
+# The transport's L_p and h_m fitted to an apple slice's drying curve (docs/transport.md §8).
+turgor_add_example(calibrate_transport)
 
 # Scene files through the program: --print-scene round trip, option overrides, refused files.
 if(TURGOR_BUILD_TESTS)
@@ -50,6 +52,8 @@ turgor_add_script_test(study_interrupt_resume tests/study/resume.sh case_hardeni
 turgor_add_script_test(speed_accuracy_smoke tests/speed_accuracy/smoke.sh speed_accuracy)
 # drying_in_time end to end: columns, water balance, bad input, stop and --resume (tests/drying/smoke.sh).
 turgor_add_script_test(drying_in_time_smoke tests/drying/smoke.sh drying_in_time)
+# calibrate_transport returns the parameters of a curve the model made itself (tests/calibration/synthetic.sh).
+turgor_add_script_test(calibrate_transport_synthetic tests/calibration/synthetic.sh calibrate_transport)
 
 # Real readers accept the files the programs write (tests/io/readers.sh,
 # scripts/check_outputs.py): the .xyz with ASE (python3-ase, scripts/install-deps.sh), the

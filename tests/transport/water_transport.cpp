@@ -18,6 +18,7 @@
 #include "turgor/fluid/height.hpp"
 #include "turgor/transport/equilibrium_law.hpp"
 #include "turgor/transport/network.hpp"
+#include "turgor/transport/round_cell_law.hpp"
 #include "turgor/transport/surface.hpp"
 #include "turgor/transport/water_potential.hpp"
 #include "turgor/transport/water_transport.hpp"
@@ -244,6 +245,37 @@ TEST_CASE("round_cell_slope: dP/dW of the fresh round cell along the water path,
   }
   CHECK_THROWS_AS((void)tt::round_cell_slope(turgor::materials::apple(48), [](double) { return 1e-4; }, 1.5),
                   turgor::ParameterError);
+}
+
+TEST_CASE("RoundCellWaterLaw against the round cell written out in the test oracle") {
+  // W0, psi(W) along the drying path and the capacity at the fresh state, from the oracle
+  // (tests/support/round_cell_oracle.hpp), which shares no code with the law; the law's table
+  // interpolates linearly in steps of W0/4000. Below the water at which the round wall's
+  // tension would turn compressive the law's pressure is 0 and psi is van 't Hoff's alone.
+  for (const double ab : {0.0, 0.5}) {
+    turgor::CellParameters p = turgor::materials::apple(48);
+    p.contraction_ratio = ab;
+    const turgor::test::RoundCellOracle o(p);
+    const turgor::WallIncompressibleHeight h{};
+    const double phi_w = (o.x0 / o.rho_w) / (o.x0 / o.rho_w + 1.0 / o.rho_s);
+    const tt::RoundCellWaterLaw law(p, [&](double l) { return h.height(l, p.height); }, phi_w);
+    CAPTURE(ab);
+    CHECK(law.fresh_water() == turgor::test::approx(o.w0).epsilon(1e-9));
+    CHECK(std::abs(law.potential(0, o.w0).psi) < 1e-6 * p.turgor);  // fresh: psi0 = P_T0 + Pi0 = 0
+    int compared = 0;
+    for (double r = o.r0; r > 0.5 * o.r0; r -= 0.002 * o.r0) {
+      const double w = o.water(r);
+      if (o.pressure(r, w / o.w0) <= 0.0) {  // slack: P = 0 in the law
+        CHECK(law.potential(0, w).psi == turgor::test::approx(-p.turgor * o.w0 / w).epsilon(1e-9));
+        continue;
+      }
+      CHECK(law.potential(0, w).psi == turgor::test::approx(o.psi(r)).epsilon(1e-5).scale(p.turgor));
+      ++compared;
+    }
+    CHECK(compared >= 2);
+    CHECK(1.0 / law.potential(0, o.w0 * (1.0 - 1e-3)).derivative ==
+          turgor::test::approx(o.capacity()).epsilon(0.02));  // a table secant near W0 against a tangent
+  }
 }
 
 TEST_CASE("evaporation of one boundary cell by hand, and the equilibrium law's secant") {

@@ -1,0 +1,306 @@
+// calibrate_transport: a reproducible fit of the transport's two free parameters, the membrane
+// hydraulic conductivity L_p of the cell-to-cell path and the surface mass-transfer coefficient
+// h_m, to the drying curve of an apple slice (docs/transport.md §8).
+//
+// The data. No tabulated drying curve of apple was found (docs/transport.md §5); what the
+// literature gives is the effective moisture diffusivity that its authors fitted to their
+// curves with Fick's second law for a slab with an equilibrium surface. The target is that
+// curve, the one the published D_eff stands for: MR(t) = sum_n 8/((2n+1)^2 pi^2)
+// exp(-(2n+1)^2 pi^2 D_eff t / (4 L^2)), L the half-thickness of a slice dried from both faces,
+// sampled at --points times from MR 1 down to --until-mr. Default D_eff 3.36e-10 m^2/s, the
+// geometric middle of the 2.27e-10 to 4.97e-10 m^2/s measured on 5 and 9 mm organic apple slices
+// at 40-60 degC (Sacilik and Elicin, "The thin layer drying characteristics of organic apple
+// slices", J. Food Eng., 2006), with the 5 mm slice.
+//
+// The model. One column of cells through the half-thickness of a slab that is uniform sideways:
+// cell 0 evaporates at the surface (its two upper hexagon edges, as hexagonal_network counts
+// them), the last cell sits at the slab's mid-plane (no flux), and neighbouring layers of the
+// honeycomb are joined through two walls per cell (conductance 2 G, G = rho_w (L_p/2) l Z). The
+// layer pitch is 1.5 hexagon sides, so the column has round(L / 1.5 s) cells. Each cell's water
+// potential is the round cell's (turgor/transport/round_cell_law.hpp): no mechanical
+// equilibrium per step, which is what makes a fit of many runs affordable. MR is the column's
+// water over its fresh water (the equilibrium moisture at the air's humidity, about 2 % of X0
+// for apple, is neglected on both sides).
+//
+// The fit. Levenberg-Marquardt (Eigen's unsupported module) on log10 L_p and log10 h_m, with a
+// central-difference Jacobian; the residuals are MR_model - MR_target at the sample times. The
+// uncertainty printed is the one of the least-squares fit, s^2 (J^T J)^-1 with s^2 = RSS/(m-p):
+// it measures how well the model's curve can take the target's shape, not a measurement error
+// (the target has none of its own); --diffusivity at the ends of the measured range gives the
+// spread that the data's own scatter implies.
+//
+// Outputs in DIR: calibration.csv (the target, the fitted model and the residual at every
+// sample), fit.txt (the fitted values, their uncertainty, RMSE and Biot number).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include <turgor/io/atomic_file.hpp>
+#include <turgor/io/csv.hpp>
+#include <turgor/materials/materials.hpp>
+#include <turgor/transport/conditions.hpp>
+#include <turgor/transport/network.hpp>
+#include <turgor/transport/round_cell_law.hpp>
+#include <turgor/transport/surface.hpp>
+#include <turgor/transport/water_potential.hpp>
+#include <turgor/transport/water_transport.hpp>
+#include <turgor/turgor.hpp>
+
+namespace {
+
+namespace tt = turgor::transport;
+
+/// Fick's slab with an equilibrium surface: the moisture ratio after time t [s].
+double fick_slab(double diffusivity, double half_thickness, double t) {
+  double mr = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const double k = 2.0 * n + 1.0;
+    const double term = 8.0 / (k * k * turgor::pi * turgor::pi) *
+                        std::exp(-k * k * turgor::pi * turgor::pi * diffusivity * t / (4.0 * half_thickness * half_thickness));
+    mr += term;
+    if (term < 1e-17) break;
+  }
+  return t <= 0.0 ? 1.0 : mr;
+}
+
+struct Column {
+  tt::RoundCellWaterLaw law;
+  int cells = 0;
+  double side = 0.0;    ///< hexagon side [m]
+  double height = 0.0;  ///< fresh cell height Z0 [m]
+};
+
+/// The column's network for L_p [m/(s Pa)] and h_m [m/s] (see the file comment).
+tt::WaterNetwork column_network(const Column& c, double permeability, double mass_transfer) {
+  tt::WaterNetwork net;
+  net.surface.assign(static_cast<std::size_t>(c.cells), 0.0);
+  const double g = 2.0 * tt::wall_conductance(permeability, c.side, c.height);
+  for (int i = 0; i + 1 < c.cells; ++i) net.edges.push_back({i, i + 1, g});
+  net.surface[0] = mass_transfer * 2.0 * c.side * c.height;
+  return net;
+}
+
+/// MR of the column at every sample time, fresh at t = 0.
+std::vector<double> model_curve(const Column& c, const tt::VapourExchange& air, double permeability,
+                                double mass_transfer, const std::vector<double>& times) {
+  tt::TransportSettings settings;
+  settings.tolerance = 1e-7;
+  tt::WaterTransport transport(column_network(c, permeability, mass_transfer), c.law, air, settings);
+  const double w0 = c.law.fresh_water();
+  std::vector<double> w(static_cast<std::size_t>(c.cells), w0), mr;
+  double t = 0.0;
+  for (double tk : times) {
+    if (tk > t) transport.advance(w, tk - t);
+    t = tk;
+    double sum = 0.0;
+    for (double wi : w) sum += wi;
+    mr.push_back(sum / (w0 * c.cells));
+  }
+  return mr;
+}
+
+/// The least-squares problem in q = (log10 L_p, log10 h_m), or q = (log10 L_p) alone.
+struct Fit : Eigen::DenseFunctor<double> {
+  const Column* column;
+  const tt::VapourExchange* air;
+  std::vector<double> times, target;
+  double fixed_mass_transfer = 0.0;  ///< > 0: h_m is held at this value
+  int evaluations = 0;
+
+  Fit(const Column& c, const tt::VapourExchange& a, std::vector<double> t, std::vector<double> y, int parameters)
+      : Eigen::DenseFunctor<double>(parameters, static_cast<int>(t.size())), column(&c), air(&a),
+        times(std::move(t)), target(std::move(y)) {}
+
+  [[nodiscard]] double mass_transfer(const InputType& q) const {
+    return fixed_mass_transfer > 0.0 ? fixed_mass_transfer : std::pow(10.0, q(1));
+  }
+  int operator()(const InputType& q, ValueType& r) {
+    ++evaluations;
+    const std::vector<double> mr = model_curve(*column, *air, std::pow(10.0, q(0)), mass_transfer(q), times);
+    for (std::size_t k = 0; k < mr.size(); ++k) r(static_cast<Eigen::Index>(k)) = mr[k] - target[k];
+    return 0;
+  }
+  int df(const InputType& q, JacobianType& j) {
+    const double h = 3e-3;  // in log10: 0.7 % of the parameter, far above the transport's error
+    for (Eigen::Index p = 0; p < q.size(); ++p) {
+      InputType up = q, down = q;
+      up(p) += h;
+      down(p) -= h;
+      ValueType ru(values()), rd(values());
+      (*this)(up, ru);
+      (*this)(down, rd);
+      j.col(p) = (ru - rd) / (2.0 * h);
+    }
+    return 0;
+  }
+};
+
+int run(double diffusivity, double thickness_mm, double until_mr, int points, bool fit_surface,
+        double start_lp, double start_hm, const std::vector<double>& synthetic, const std::string& out) {
+  turgor::detail::require_positive("--diffusivity [m^2/s]", diffusivity);
+  turgor::detail::require_positive("--thickness-mm", thickness_mm);
+  if (!(until_mr > 0.05 && until_mr < 1.0)) throw turgor::ParameterError("--until-mr", until_mr, "(0.05, 1)");
+  if (points < 4) throw turgor::ParameterError("--points", points, "[4, inf)");
+
+  const turgor::materials::Material m = turgor::materials::apple_material(48);
+  const turgor::CellParameters& p = m.cell;
+  turgor::FluidMassRule rule;
+  rule.kind = turgor::FluidMassRule::Kind::ideal_shrinkage;
+  rule.fresh_moisture_dry_basis = m.fresh_moisture_dry_basis;
+  rule.solids_density = m.solids_density;
+  const auto height = [&](double lambda) { return turgor::WallIncompressibleHeight{}.height(lambda, p.height); };
+  const tt::DryingConditions conditions;  // 50 degC, RH 0.25 (transport/conditions.hpp)
+  const tt::VapourExchange air{conditions.air_temperature_k(), conditions.relative_humidity};
+
+  const double half = 0.5 * thickness_mm * 1e-3;
+  const double side = p.hexagon_perimeter / 6.0;
+  Column column{tt::RoundCellWaterLaw(p, height, rule.water_volume_fraction(), rule.water_density),
+                std::max(2, static_cast<int>(std::lround(half / (1.5 * side)))), side, p.height};
+
+  // Sample times: evenly spaced up to the time the target reaches until_mr.
+  double lo = 0.0, hi = half * half / diffusivity;
+  while (fick_slab(diffusivity, half, hi) > until_mr) hi *= 2.0;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (fick_slab(diffusivity, half, mid) > until_mr ? lo : hi) = mid;
+  }
+  std::vector<double> times, target;
+  for (int k = 1; k <= points; ++k) {
+    times.push_back(hi * k / points);
+    target.push_back(fick_slab(diffusivity, half, times.back()));
+  }
+  // A check of the fit itself: the target is the model's own curve at known parameters, which
+  // the fit must return.
+  if (!synthetic.empty()) {
+    turgor::detail::require_positive("--synthetic L_p [m/(s Pa)]", synthetic.at(0));
+    turgor::detail::require_positive("--synthetic h_m [m/s]", synthetic.at(1));
+    target = model_curve(column, air, synthetic[0], synthetic[1], times);
+  }
+
+  const int np = fit_surface ? 2 : 1;
+  Fit fit(column, air, times, target, np);
+  if (!fit_surface) fit.fixed_mass_transfer = start_hm;
+  Eigen::VectorXd q(np);
+  q(0) = std::log10(start_lp);
+  if (fit_surface) q(1) = std::log10(start_hm);
+  Eigen::LevenbergMarquardt<Fit> lm(fit);
+  lm.setXtol(1e-10);
+  lm.setFtol(1e-12);
+  lm.setMaxfev(400);
+  const Eigen::LevenbergMarquardtSpace::Status status = lm.minimize(q);
+
+  Eigen::VectorXd r(fit.values());
+  fit(q, r);
+  Eigen::MatrixXd j(fit.values(), np);
+  fit.df(q, j);
+  const int mres = fit.values();
+  const double rss = r.squaredNorm();
+  const double rmse = std::sqrt(rss / mres);
+  const Eigen::MatrixXd cov = (rss / (mres - np)) * (j.transpose() * j).inverse();
+  const double lp = std::pow(10.0, q(0)), hm = fit.mass_transfer(q);
+  const double ln10 = std::log(10.0);
+  const double lp_rel = ln10 * std::sqrt(cov(0, 0));
+  const double hm_rel = fit_surface ? ln10 * std::sqrt(cov(1, 1)) : 0.0;
+  const double correlation = fit_surface ? cov(0, 1) / std::sqrt(cov(0, 0) * cov(1, 1)) : 0.0;
+
+  // Biot number of the column at the fresh state: the surface's conductance in water-potential
+  // terms, S e'(psi0), against the conductance of the whole half-thickness, 2 G / (n - 1).
+  const tt::WaterNetwork net = column_network(column, lp, hm);
+  const double surface_conductance = net.surface[0] * air.drive(0.0).derivative;
+  const double column_conductance = net.edges.empty() ? 0.0 : net.edges[0].conductance / (column.cells - 1);
+  const double biot = surface_conductance / column_conductance;
+  // The model's own diffusivity, D = 2 G pitch^2 dpsi/dW per cell, turgid (fresh) and flaccid
+  // (the first X/X0 at which the round cell has lost its turgor, and at X/X0 0.5).
+  const double w0 = column.law.fresh_water(), pitch = 1.5 * side;
+  const auto model_diffusivity = [&](double x) {
+    return net.edges[0].conductance * pitch * pitch * column.law.potential(0, x * w0).derivative;
+  };
+
+  std::filesystem::create_directories(out);
+  const std::vector<double> best = model_curve(column, air, lp, hm, times);
+  turgor::io::write_atomically(std::filesystem::path(out) / "calibration.csv", [&](std::ostream& o) {
+    o << "time_s,mr_target,mr_model,residual\n";
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      std::string line;
+      turgor::io::detail::append_csv_number(line, times[k]);
+      for (double v : {target[k], best[k], best[k] - target[k]}) {
+        line += ',';
+        turgor::io::detail::append_csv_number(line, v);
+      }
+      o << line << '\n';
+    }
+  });
+  char hm_note[64] = "held";
+  if (fit_surface) std::snprintf(hm_note, sizeof hm_note, "+-%.2g %% from the fit", 100.0 * hm_rel);
+  char text[2048];
+  std::snprintf(text, sizeof text,
+                "target: %s, D_eff %.4g m^2/s, half-thickness %.4g mm, %d samples to MR %.3g (%.4g h)\n"
+                "model: %d round cells in a column, hexagon side %.4g um, 50 degC, RH %.2f\n"
+                "fit: %s, Levenberg-Marquardt status %d, %d model runs\n"
+                "L_p = %.3e m/(s Pa)  (+-%.2g %% from the fit)\n"
+                "h_m = %.3e m/s  (%s)\n"
+                "correlation(log L_p, log h_m) = %.3f\n"
+                "RMSE = %.4f (MR), largest |residual| = %.4f\n"
+                "Biot number (surface / column conductance, fresh) = %.3g\n"
+                "model diffusivity: turgid X/X0 1 %.3g m^2/s, flaccid X/X0 0.5 %.3g m^2/s\n",
+                synthetic.empty() ? "Fick slab" : "the model's own curve (--synthetic), sampled as Fick slab", diffusivity, half * 1e3, points, until_mr, times.back() / 3600.0, column.cells, side * 1e6,
+                conditions.relative_humidity, fit_surface ? "L_p and h_m" : "L_p (h_m held)", static_cast<int>(status),
+                fit.evaluations, lp, 100.0 * lp_rel, hm,
+                hm_note,
+                correlation, rmse, r.cwiseAbs().maxCoeff(), biot, model_diffusivity(1.0), model_diffusivity(0.5));
+  turgor::io::write_atomically(std::filesystem::path(out) / "fit.txt", [&](std::ostream& o) { o << text; });
+  turgor::io::write_atomically(std::filesystem::path(out) / "fit.csv", [&](std::ostream& o) {
+    o << "quantity,value\n";
+    const std::pair<const char*, double> rows[] = {
+        {"permeability_m_per_s_pa", lp}, {"permeability_relative_sd", lp_rel}, {"mass_transfer_m_per_s", hm},
+        {"mass_transfer_relative_sd", hm_rel}, {"correlation", correlation}, {"rmse", rmse},
+        {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot}, {"cells", static_cast<double>(column.cells)},
+        {"model_runs", static_cast<double>(fit.evaluations)}};
+    for (const auto& [name, v] : rows) {
+      std::string line = name;
+      line += ',';
+      turgor::io::detail::append_csv_number(line, v);
+      o << line << '\n';
+    }
+  });
+  std::fputs(text, stdout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fits the transport's L_p and h_m to the drying curve of an apple slice (docs/transport.md §8)"};
+  double diffusivity = 3.36e-10, thickness = 5.0, until_mr = 0.3, start_lp = 9e-14, start_hm = 0.030;
+  int points = 24;
+  bool hold_surface = false;
+  std::vector<double> synthetic;
+  std::string out = "calibration_out";
+  app.add_option("--diffusivity", diffusivity, "D_eff of the target curve [m^2/s]")->capture_default_str();
+  app.add_option("--thickness-mm", thickness, "slice thickness, dried from both faces [mm]")->capture_default_str();
+  app.add_option("--until-mr", until_mr, "last moisture ratio of the target, (0.05, 1)")->capture_default_str();
+  app.add_option("--points", points, "sample times of the target")->capture_default_str();
+  app.add_option("--start-permeability", start_lp, "first guess of L_p [m/(s Pa)]")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--start-mass-transfer", start_hm, "first guess (or, with --hold-surface, the value) of h_m [m/s]")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--hold-surface", hold_surface, "fit L_p alone, h_m held at --start-mass-transfer");
+  app.add_option("--synthetic", synthetic, "L_p h_m: fit the model's own curve at these values (a check of the fit)")
+      ->expected(2);
+  app.add_option("--out", out, "output directory")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(diffusivity, thickness, until_mr, points, !hold_surface, start_lp, start_hm, synthetic, out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "calibrate_transport: error: %s\n", e.what());
+    return 1;
+  }
+}
