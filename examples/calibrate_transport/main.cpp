@@ -9,8 +9,9 @@
 // exp(-(2n+1)^2 pi^2 D_eff t / (4 L^2)), L the half-thickness of a slice dried from both faces,
 // sampled at --points times from MR 1 down to --until-mr. Default D_eff 3.36e-10 m^2/s, the
 // geometric middle of the 2.27e-10 to 4.97e-10 m^2/s measured on 5 and 9 mm organic apple slices
-// at 40-60 degC (Sacilik and Elicin, "The thin layer drying characteristics of organic apple
-// slices", J. Food Eng., 2006), with the 5 mm slice.
+// at 40-60 degC ("The thin layer drying characteristics of organic apple slices", J. Food Eng.;
+// the authors, not shown where the range was found, are taken to be Sacilik and Elicin, 2006),
+// with the 5 mm slice.
 //
 // The model. One column of cells through the half-thickness of a slab that is uniform sideways:
 // cell 0 evaporates at the surface (its two upper hexagon edges, as hexagonal_network counts
