@@ -77,6 +77,8 @@ struct Column {
   int cells = 0;
   double side = 0.0;    ///< hexagon side [m]
   double height = 0.0;  ///< fresh cell height Z0 [m]
+  double moisture_scale = 0.0;  ///< b of MembraneDrying [kg/kg]; 0: constant L_p
+  double fresh_moisture = 0.0;  ///< X0 [kg/kg]
 };
 
 /// The column's network for L_p [m/(s Pa)] and h_m [m/s] (see the file comment).
@@ -86,12 +88,17 @@ tt::WaterNetwork column_network(const Column& c, double permeability, double mas
   const double g = 2.0 * tt::wall_conductance(permeability, c.side, c.height);
   for (int i = 0; i + 1 < c.cells; ++i) net.edges.push_back({i, i + 1, g});
   net.surface[0] = mass_transfer * 2.0 * c.side * c.height;
+  net.membranes.moisture_scale = c.moisture_scale;
+  net.membranes.fresh_moisture = c.fresh_moisture;
+  net.membranes.fresh_water.assign(static_cast<std::size_t>(c.cells), c.law.fresh_water());
   return net;
 }
 
-/// MR of the column at every sample time, fresh at t = 0.
+/// MR of the column at every sample time, fresh at t = 0; each cell's X/X0 into `profiles`
+/// (one vector per sample) when given.
 std::vector<double> model_curve(const Column& c, const tt::VapourExchange& air, double permeability,
-                                double mass_transfer, const std::vector<double>& times) {
+                                double mass_transfer, const std::vector<double>& times,
+                                std::vector<std::vector<double>>* profiles = nullptr) {
   tt::TransportSettings settings;
   settings.tolerance = 1e-7;
   tt::WaterTransport transport(column_network(c, permeability, mass_transfer), c.law, air, settings);
@@ -104,6 +111,10 @@ std::vector<double> model_curve(const Column& c, const tt::VapourExchange& air, 
     double sum = 0.0;
     for (double wi : w) sum += wi;
     mr.push_back(sum / (w0 * c.cells));
+    if (profiles != nullptr) {
+      profiles->emplace_back();
+      for (double wi : w) profiles->back().push_back(wi / w0);
+    }
   }
   return mr;
 }
@@ -145,7 +156,9 @@ struct Fit : Eigen::DenseFunctor<double> {
 };
 
 int run(double diffusivity, double thickness_mm, double until_mr, int points, bool fit_surface,
-        double start_lp, double start_hm, const std::vector<double>& synthetic, const std::string& out) {
+        double start_lp, double start_hm, double moisture_scale, const std::vector<double>& synthetic,
+        bool evaluate_only, const std::string& out) {
+  turgor::detail::require_non_negative("--permeability-moisture-scale [kg/kg]", moisture_scale);
   turgor::detail::require_positive("--diffusivity [m^2/s]", diffusivity);
   turgor::detail::require_positive("--thickness-mm", thickness_mm);
   if (!(until_mr > 0.05 && until_mr < 1.0)) throw turgor::ParameterError("--until-mr", until_mr, "(0.05, 1)");
@@ -164,7 +177,8 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   const double half = 0.5 * thickness_mm * 1e-3;
   const double side = p.hexagon_perimeter / 6.0;
   Column column{tt::RoundCellWaterLaw(p, height, rule.water_volume_fraction(), rule.water_density),
-                std::max(2, static_cast<int>(std::lround(half / (1.5 * side)))), side, p.height};
+                std::max(2, static_cast<int>(std::lround(half / (1.5 * side)))), side, p.height, moisture_scale,
+                m.fresh_moisture_dry_basis};
 
   // Sample times: evenly spaced up to the time the target reaches until_mr.
   double lo = 0.0, hi = half * half / diffusivity;
@@ -196,7 +210,8 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   lm.setXtol(1e-10);
   lm.setFtol(1e-12);
   lm.setMaxfev(400);
-  const Eigen::LevenbergMarquardtSpace::Status status = lm.minimize(q);
+  // --evaluate-only: the model at the first guess, no fit (status reported as -1).
+  const int status = evaluate_only ? -1 : static_cast<int>(lm.minimize(q));
 
   Eigen::VectorXd r(fit.values());
   fit(q, r);
@@ -226,7 +241,8 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   };
 
   std::filesystem::create_directories(out);
-  const std::vector<double> best = model_curve(column, air, lp, hm, times);
+  std::vector<std::vector<double>> profiles;
+  const std::vector<double> best = model_curve(column, air, lp, hm, times, &profiles);
   turgor::io::write_atomically(std::filesystem::path(out) / "calibration.csv", [&](std::ostream& o) {
     o << "time_s,mr_target,mr_model,residual\n";
     for (std::size_t k = 0; k < times.size(); ++k) {
@@ -239,12 +255,25 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
       o << line << '\n';
     }
   });
+  turgor::io::write_atomically(std::filesystem::path(out) / "profile.csv", [&](std::ostream& o) {
+    o << "time_s,mr_model,cell,depth_um,x_over_x0\n";
+    for (std::size_t k = 0; k < times.size(); ++k)
+      for (std::size_t i = 0; i < profiles[k].size(); ++i) {
+        std::string line;
+        for (double v : {times[k], best[k], static_cast<double>(i), (static_cast<double>(i) + 0.5) * pitch * 1e6,
+                         profiles[k][i]}) {
+          if (!line.empty()) line += ',';
+          turgor::io::detail::append_csv_number(line, v);
+        }
+        o << line << '\n';
+      }
+  });
   char hm_note[64] = "held";
   if (fit_surface) std::snprintf(hm_note, sizeof hm_note, "+-%.2g %% from the fit", 100.0 * hm_rel);
   char text[2048];
   std::snprintf(text, sizeof text,
                 "target: %s, D_eff %.4g m^2/s, half-thickness %.4g mm, %d samples to MR %.3g (%.4g h)\n"
-                "model: %d round cells in a column, hexagon side %.4g um, 50 degC, RH %.2f\n"
+                "model: %d round cells in a column, hexagon side %.4g um, 50 degC, RH %.2f, membrane b %.4g kg/kg\n"
                 "fit: %s, Levenberg-Marquardt status %d, %d model runs\n"
                 "L_p = %.3e m/(s Pa)  (+-%.2g %% from the fit)\n"
                 "h_m = %.3e m/s  (%s)\n"
@@ -253,7 +282,7 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
                 "Biot number (surface / column conductance, fresh) = %.3g\n"
                 "model diffusivity: turgid X/X0 1 %.3g m^2/s, flaccid X/X0 0.5 %.3g m^2/s\n",
                 synthetic.empty() ? "Fick slab" : "the model's own curve (--synthetic), sampled as Fick slab", diffusivity, half * 1e3, points, until_mr, times.back() / 3600.0, column.cells, side * 1e6,
-                conditions.relative_humidity, fit_surface ? "L_p and h_m" : "L_p (h_m held)", static_cast<int>(status),
+                conditions.relative_humidity, moisture_scale, evaluate_only ? "none (--evaluate-only)" : fit_surface ? "L_p and h_m" : "L_p (h_m held)", status,
                 fit.evaluations, lp, 100.0 * lp_rel, hm,
                 hm_note,
                 correlation, rmse, r.cwiseAbs().maxCoeff(), biot, model_diffusivity(1.0), model_diffusivity(0.5));
@@ -263,7 +292,7 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
     const std::pair<const char*, double> rows[] = {
         {"permeability_m_per_s_pa", lp}, {"permeability_relative_sd", lp_rel}, {"mass_transfer_m_per_s", hm},
         {"mass_transfer_relative_sd", hm_rel}, {"correlation", correlation}, {"rmse", rmse},
-        {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot}, {"cells", static_cast<double>(column.cells)},
+        {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot}, {"permeability_moisture_scale", moisture_scale}, {"cells", static_cast<double>(column.cells)},
         {"model_runs", static_cast<double>(fit.evaluations)}};
     for (const auto& [name, v] : rows) {
       std::string line = name;
@@ -281,9 +310,11 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
 int main(int argc, char** argv) {
   CLI::App app{"Fits the transport's L_p and h_m to the drying curve of an apple slice (docs/transport.md §8)"};
   double diffusivity = 3.36e-10, thickness = 5.0, until_mr = 0.3, start_lp = 9e-14, start_hm = 0.030;
+  double moisture_scale = 0.0;
   int points = 24;
   bool hold_surface = false;
   std::vector<double> synthetic;
+  bool evaluate_only = false;
   std::string out = "calibration_out";
   app.add_option("--diffusivity", diffusivity, "D_eff of the target curve [m^2/s]")->capture_default_str();
   app.add_option("--thickness-mm", thickness, "slice thickness, dried from both faces [mm]")->capture_default_str();
@@ -293,13 +324,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--start-mass-transfer", start_hm, "first guess (or, with --hold-surface, the value) of h_m [m/s]")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--permeability-moisture-scale", moisture_scale,
+                 "b [kg/kg] of membranes that close as their cell dries (MembraneDrying); 0 = constant L_p")
+      ->capture_default_str();
+  app.add_flag("--evaluate-only", evaluate_only, "no fit: the model's curve and profile at the first guess");
   app.add_flag("--hold-surface", hold_surface, "fit L_p alone, h_m held at --start-mass-transfer");
   app.add_option("--synthetic", synthetic, "L_p h_m: fit the model's own curve at these values (a check of the fit)")
       ->expected(2);
   app.add_option("--out", out, "output directory")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    return run(diffusivity, thickness, until_mr, points, !hold_surface, start_lp, start_hm, synthetic, out);
+    return run(diffusivity, thickness, until_mr, points, !hold_surface, start_lp, start_hm, moisture_scale, synthetic, evaluate_only, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "calibrate_transport: error: %s\n", e.what());
     return 1;

@@ -365,6 +365,9 @@ int main(int argc, char** argv) {
   CLI::Option* o_lp = app.add_option("--permeability", c.membrane_permeability,
                                      "membrane hydraulic conductivity L_p [m/(s Pa)] of the cell-to-cell path")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  CLI::Option* o_b = app.add_option("--permeability-moisture-scale", c.permeability_moisture_scale,
+                                    "b [kg/kg]: membranes close as their cell dries, L_p exp(-b (1/X - 1/X0)); 0 = off")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   CLI::Option* o_h = app.add_option("--hours", c.hours, "drying time [h]")->check(CLI::PositiveNumber)->capture_default_str();
   CLI::Option* o_x = app.add_option("--until-x", c.until_x, "stop at this tissue-average X/X0")->capture_default_str();
   CLI::Option* o_dt = app.add_option("--output-interval", c.output_interval, "model time between outputs [s]")
@@ -399,6 +402,7 @@ int main(int argc, char** argv) {
     if (o_rh->count() > 0) scene.drying.relative_humidity = c.relative_humidity;
     if (o_hm->count() > 0) scene.drying.mass_transfer_coefficient = c.mass_transfer_coefficient;
     if (o_lp->count() > 0) scene.drying.membrane_permeability = c.membrane_permeability;
+    if (o_b->count() > 0) scene.drying.permeability_moisture_scale = c.permeability_moisture_scale;
     if (o_h->count() > 0) scene.drying.hours = c.hours;
     if (o_x->count() > 0) scene.drying.until_x = c.until_x;
     if (o_dt->count() > 0) scene.drying.output_interval = c.output_interval;

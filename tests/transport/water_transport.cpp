@@ -155,6 +155,68 @@ TEST_CASE("evaporation bookkeeping: water lost equals the integral of the surfac
   CHECK(outer / n_outer < inner / n_inner);
 }
 
+TEST_CASE("membranes that close as their cell dries: the series conductance, conservation, a slower interior") {
+  // Two cells by hand: f(X) = exp(-b (1/X - 1/X0)) per membrane, two membranes in series give
+  // G 2 f_a f_b / (f_a + f_b).
+  const tt::LinearWaterLaw law{{1.6e-9, 0.4e-9}, {0.0, -3e6}, {1e-15, 1e-15}};
+  tt::WaterNetwork two;
+  two.edges = {{0, 1, 4e-19}};
+  two.surface = {0.0, 0.0};
+  two.membranes = {0.5, 5.25, {1.6e-9, 1.6e-9}};
+  const std::vector<double> w{1.6e-9, 0.4e-9};
+  std::vector<double> rate(2);
+  tt::WaterTransport t2(two, law, tt::LinearExchange{});
+  (void)t2.rates(w, rate);
+  const auto f = [](double x) { return std::exp(-0.5 * (1.0 / (5.25 * x) - 1.0 / 5.25)); };
+  const double g = 4e-19 * 2.0 * f(1.0) * f(0.25) / (f(1.0) + f(0.25));
+  CHECK(rate[1] == turgor::test::approx(g * (0.0 - (-3e6))).epsilon(1e-12));
+  CHECK(rate[0] == turgor::test::approx(-rate[1]).epsilon(1e-15));
+  // The block of the bookkeeping test with closing membranes: water lost is still the
+  // evaporation integral, the total is conserved without a surface, and the interior keeps
+  // more water than with constant membranes (the dry outer layer passes less).
+  struct Law {
+    double w0, pi0, capacity;
+    [[nodiscard]] tt::CellPotential potential(int, double w) const {
+      return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
+    }
+  };
+  const auto layout = turgor::block_layout(6, 6, 80e-6);
+  const auto n = static_cast<std::size_t>(layout.cell_count());
+  const auto run = [&](double b) {
+    auto net = tt::hexagonal_network(layout, 457e-6, 100e-6, 1e-13, 0.03);
+    net.membranes = {b, 5.25, std::vector<double>(n, 1.6e-9)};
+    std::vector<double> wk(n, 1.6e-9);
+    const double total0 = sum(wk);
+    tt::WaterTransport transport(net, Law{1.6e-9, -200e3, 1e-15}, tt::VapourExchange{313.15, 0.4});
+    double evaporated = 0.0;
+    for (int k = 0; k < 12; ++k) {
+      evaporated += transport.advance(wk, 50.0);
+      CHECK(std::abs((total0 - sum(wk)) - evaporated) <= 1e-9 * (total0 - sum(wk)));
+    }
+    double inner = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (layout.layer[i] == 2) inner += wk[i];
+    return inner;
+  };
+  const double inner_constant = run(0.0), inner_closing = run(0.5);
+  MESSAGE("interior water: constant membranes " << inner_constant << " kg, closing (b = 0.5) " << inner_closing);
+  CHECK(inner_closing > inner_constant);
+  auto closed = tt::hexagonal_network(layout, 457e-6, 100e-6, 1e-13, 0.0);
+  closed.membranes = {0.5, 5.25, std::vector<double>(n, 1.6e-9)};
+  std::vector<double> wc(n);
+  for (std::size_t i = 0; i < n; ++i) wc[i] = (0.2 + 0.8 * static_cast<double>(i % 5) / 4.0) * 1.6e-9;
+  const double before = sum(wc);
+  tt::WaterTransport tc(closed, Law{1.6e-9, -200e3, 1e-15}, tt::LinearExchange{});
+  (void)tc.advance(wc, 1e4);
+  CHECK(std::abs(sum(wc) - before) <= 1e-12 * before);
+  // Refused: a negative b, a missing fresh water.
+  tt::WaterNetwork bad = two;
+  bad.membranes.moisture_scale = -1.0;
+  CHECK_THROWS_AS(bad.validate(), turgor::ParameterError);
+  bad.membranes = {0.5, 5.25, {1.6e-9}};
+  CHECK_THROWS_AS(bad.validate(), turgor::ParameterError);
+}
+
 TEST_CASE("a row of round cells with one evaporating end: the eigen-expansion to 1e-6") {
   // The capacity of a fresh apple cell from the round-cell oracle (A.2, A.3, A.8's spring with
   // a/b = 0, A.17, van 't Hoff: tests/support/round_cell_oracle.hpp).

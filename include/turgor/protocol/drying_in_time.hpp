@@ -101,10 +101,7 @@ class DryingInTime {
         conditions_(validated(conditions)),
         settings_(std::move(settings)),
         state_(std::move(state)),
-        transport_(transport::hexagonal_network(tissue.layout(), material.cell.hexagon_perimeter,
-                                                material.cell.height, conditions.membrane_permeability,
-                                                conditions.mass_transfer_coefficient, conditions.faces),
-                   state_.law, transport::VapourExchange{conditions.air_temperature_k(), conditions.relative_humidity},
+        transport_(network(tissue, material, conditions, state_), state_.law, transport::VapourExchange{conditions.air_temperature_k(), conditions.relative_humidity},
                    transport_settings(state_)) {
     if (state_.water.size() != tissue.size())
       throw ParameterError("drying state cell count", static_cast<double>(state_.water.size()),
@@ -192,6 +189,17 @@ class DryingInTime {
   [[nodiscard]] const RelaxationReport& last_relaxation() const noexcept { return last_report_; }
 
  private:
+  // The tissue's water network, with moisture-dependent membranes when the conditions ask.
+  static transport::WaterNetwork network(const Tissue& tissue, const materials::Material& material,
+                                         const transport::DryingConditions& c, const DryingRunState& state) {
+    transport::WaterNetwork net = transport::hexagonal_network(tissue.layout(), material.cell.hexagon_perimeter,
+                                                               material.cell.height, c.membrane_permeability,
+                                                               c.mass_transfer_coefficient, c.faces);
+    net.membranes.moisture_scale = c.permeability_moisture_scale;
+    net.membranes.fresh_moisture = material.fresh_moisture_dry_basis;
+    net.membranes.fresh_water = state.law.fresh_water;
+    return net;
+  }
   // The X/X0 cell i's mechanics runs at when it holds water w: w / W0_i in [mechanics_floor, 1].
   [[nodiscard]] double mechanical_x(std::size_t i, double w) const {
     return std::clamp(w / state_.law.fresh_water.at(i), conditions_.mechanics_floor, 1.0);

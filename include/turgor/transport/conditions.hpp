@@ -26,6 +26,10 @@ struct DryingConditions {
   /// two in series (network.hpp): 9e-14, the geometric middle of the 2e-14 to 4e-13 measured on
   /// storage tissue (the paper's range).
   double membrane_permeability = 9e-14;
+  /// b [kg water / kg solids] of membranes that close as their cell dries, L_p exp(-b (1/X -
+  /// 1/X0)) (MembraneDrying, network.hpp: the form of Chemkhi et al. 2004 for potato, whose
+  /// b = 0.0725); 0, the default, keeps L_p constant. No value for apple was found.
+  double permeability_moisture_scale = 0.0;
   double hours = 48.0;            ///< drying time [h]; the run also ends at until_x
   double until_x = 0.3;           ///< stop when the tissue-average X/X0 falls to this
   double output_interval = 600.0; ///< model time between outputs [s]
@@ -59,7 +63,7 @@ struct DryingConditions {
   return true;
 }
 
-inline constexpr std::array<Field<DryingConditions>, 10> drying_fields{{
+inline constexpr std::array<Field<DryingConditions>, 11> drying_fields{{
     {.name = "air_temperature_c", .member = &DryingConditions::air_temperature_c, .symbol = "T",
      .unit = "degC", .range = range::closed(0.0, 80.0),
      .meaning = "air and surface temperature (isothermal drying)", .scene = {"air_temperature_c"}},
@@ -74,6 +78,10 @@ inline constexpr std::array<Field<DryingConditions>, 10> drying_fields{{
      .symbol = "L_p", .unit = "m/(s Pa)", .range = range::non_negative(),
      .meaning = "hydraulic conductivity of one membrane; the cell-to-cell path crosses two in series",
      .scene = {"membrane_permeability_m_per_s_pa"}},
+    {.name = "permeability_moisture_scale", .member = &DryingConditions::permeability_moisture_scale,
+     .symbol = "b", .unit = "kg/kg", .range = range::non_negative(),
+     .meaning = "membranes close as their cell dries, L_p exp(-b (1/X - 1/X0)), X dry basis; 0 = constant L_p",
+     .scene = {"permeability_moisture_scale"}},
     {.name = "hours", .member = &DryingConditions::hours, .unit = "h", .range = range::positive(),
      .meaning = "drying time (the run also ends at until_x)", .scene = {"hours"}},
     {.name = "until_x", .member = &DryingConditions::until_x, .symbol = "X/X0",

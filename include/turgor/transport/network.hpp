@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "turgor/core/error.hpp"
@@ -33,12 +34,35 @@ struct TransportEdge {
   double conductance = 0.0;  ///< G [kg s^-1 Pa^-1]
 };
 
+/// Membranes that close as their cell dries (optional; docs/transport.md §1): each membrane's
+/// L_p is multiplied by f(X) = exp(-b (1/X - 1/X0)), X = X0 W/W0 the moisture (dry basis) of
+/// the membrane's own cell, the form of the moisture dependence fitted to the effective
+/// diffusivity of potato by Chemkhi et al. (2004; D = D0 exp(-b/X) exp(-c/T), b = 0.0725 kg/kg).
+/// A wall joins two membranes in series, so its conductance is G 2 f_a f_b / (f_a + f_b), G the
+/// edge's conductance at the fresh state. This is the food-science "hardened case": a dry outer
+/// layer that passes less water. b = 0 (the default) leaves every conductance constant.
+struct MembraneDrying {
+  double moisture_scale = 0.0;      ///< b [kg water / kg solids]; 0: off
+  double fresh_moisture = 0.0;      ///< X0 [kg water / kg solids]
+  std::vector<double> fresh_water;  ///< W0_i per cell [kg]
+
+  [[nodiscard]] bool active() const noexcept { return moisture_scale > 0.0; }
+  /// f and df/dW of cell i holding water w [kg].
+  [[nodiscard]] std::pair<double, double> factor(std::size_t i, double w) const {
+    const double x = fresh_moisture * w / fresh_water[i];
+    const double f = std::exp(-moisture_scale * (1.0 / x - 1.0 / fresh_moisture));
+    return {f, f * moisture_scale / (x * x) * fresh_moisture / fresh_water[i]};
+  }
+};
+
 /// The cells, the shared walls and the evaporating surfaces.
 struct WaterNetwork {
   std::vector<TransportEdge> edges;
   /// S_i per cell, in the unit its surface law needs (turgor/transport/surface.hpp); 0 for a
   /// cell that does not evaporate.
   std::vector<double> surface;
+  /// Moisture-dependent membranes (off by default).
+  MembraneDrying membranes;
 
   [[nodiscard]] int cell_count() const noexcept { return static_cast<int>(surface.size()); }
 
@@ -60,6 +84,15 @@ struct WaterNetwork {
     }
     for (std::size_t i = 0; i < surface.size(); ++i)
       detail::require_non_negative("evaporating surface of cell " + std::to_string(i), surface[i]);
+    detail::require_non_negative("membrane moisture scale b [kg/kg]", membranes.moisture_scale);
+    if (membranes.active()) {
+      detail::require_positive("membrane fresh moisture X0 [kg/kg]", membranes.fresh_moisture);
+      if (membranes.fresh_water.size() != surface.size())
+        throw ParameterError("membrane fresh water count", static_cast<double>(membranes.fresh_water.size()),
+                             "the network's cell count " + std::to_string(n));
+      for (std::size_t i = 0; i < membranes.fresh_water.size(); ++i)
+        detail::require_positive("fresh water W0 of cell " + std::to_string(i) + " [kg]", membranes.fresh_water[i]);
+    }
   }
 };
 

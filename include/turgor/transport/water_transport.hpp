@@ -144,9 +144,11 @@ class WaterTransport {
     std::vector<double> rate(w.size());
     evaluate(w, rate);
     double fastest = 0.0;  // largest |rate constant| [1/s]
-    for (const TransportEdge& e : net_.edges)
-      fastest = std::max(fastest, std::abs(e.conductance * (dpsi_[static_cast<std::size_t>(e.a)] +
-                                                            dpsi_[static_cast<std::size_t>(e.b)])));
+    for (std::size_t k = 0; k < net_.edges.size(); ++k) {
+      const TransportEdge& e = net_.edges[k];
+      fastest = std::max(fastest, std::abs(edge_conductance_[k] * (dpsi_[static_cast<std::size_t>(e.a)] +
+                                                                   dpsi_[static_cast<std::size_t>(e.b)])));
+    }
     for (std::size_t i = 0; i < w.size(); ++i) fastest = std::max(fastest, std::abs(surface_slope_[i] * dpsi_[i]));
     return fastest > 0.0 ? 1.0 / fastest : std::numeric_limits<double>::infinity();
   }
@@ -251,9 +253,38 @@ class WaterTransport {
       dpsi_[i] = c.derivative;
       rate[i] = 0.0;
     }
-    for (const TransportEdge& e : net_.edges) {
+    // Each wall's flux q = g (psi_b - psi_a) into a, out of b, with g its conductance at w
+    // (constant, or closing with the membranes' moisture: MembraneDrying), and dq/dW_a,
+    // dq/dW_b for the Jacobian.
+    const MembraneDrying& m = net_.membranes;
+    if (m.active()) {
+      membrane_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) membrane_[i] = m.factor(i, w[i]);
+    }
+    edge_conductance_.resize(net_.edges.size());
+    edge_slope_a_.resize(net_.edges.size());
+    edge_slope_b_.resize(net_.edges.size());
+    for (std::size_t k = 0; k < net_.edges.size(); ++k) {
+      const TransportEdge& e = net_.edges[k];
       const auto a = static_cast<std::size_t>(e.a), b = static_cast<std::size_t>(e.b);
-      const double q = e.conductance * (psi_[b] - psi_[a]);  // into a, out of b
+      const double dpsi = psi_[b] - psi_[a];
+      double g = e.conductance, dg_a = 0.0, dg_b = 0.0;
+      if (m.active()) {
+        const auto [fa, dfa] = membrane_[a];
+        const auto [fb, dfb] = membrane_[b];
+        const double sum = fa + fb;
+        if (sum > 0.0) {  // both membranes shut (f underflows for a cell dried to nothing): no flow
+          g = e.conductance * 2.0 * fa * fb / sum;
+          dg_a = e.conductance * 2.0 * fb * fb / (sum * sum) * dfa;
+          dg_b = e.conductance * 2.0 * fa * fa / (sum * sum) * dfb;
+        } else {
+          g = 0.0;
+        }
+      }
+      edge_conductance_[k] = g;
+      edge_slope_a_[k] = dg_a * dpsi - g * dpsi_[a];
+      edge_slope_b_[k] = dg_b * dpsi + g * dpsi_[b];
+      const double q = g * dpsi;
       rate[a] += q;
       rate[b] -= q;
     }
@@ -283,9 +314,17 @@ class WaterTransport {
       solver_.factorize(jacobian_);
       if (solver_.info() != Eigen::Success) return false;
       const Eigen::VectorXd delta = solver_.solve(residual);
+      // Damped where the full update would empty a cell: no iterate goes below a tenth of the
+      // last one's water (a law or membrane that is steep near W = 0 would otherwise throw
+      // Newton out of its domain and the step would be rejected).
+      double damping = 1.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = delta[static_cast<Eigen::Index>(i)];
+        if (d > 0.9 * out[i]) damping = std::min(damping, 0.9 * out[i] / d);
+      }
       double largest = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
-        out[i] -= delta[static_cast<Eigen::Index>(i)];
+        out[i] -= damping * delta[static_cast<Eigen::Index>(i)];
         largest = std::max(largest, std::abs(delta[static_cast<Eigen::Index>(i)]));
       }
       if (!std::isfinite(largest)) return false;
@@ -318,13 +357,13 @@ class WaterTransport {
     for (std::size_t i = 0; i < n; ++i)
       jacobian_.coeffRef(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) =
           1.0 + h * surface_slope_[i] * dpsi_[i];
-    for (const TransportEdge& e : net_.edges) {
+    for (std::size_t k = 0; k < net_.edges.size(); ++k) {  // rate_a += q, rate_b -= q
+      const TransportEdge& e = net_.edges[k];
       const auto a = static_cast<Eigen::Index>(e.a), b = static_cast<Eigen::Index>(e.b);
-      const double g = h * e.conductance;
-      jacobian_.coeffRef(a, a) += g * dpsi_[static_cast<std::size_t>(e.a)];
-      jacobian_.coeffRef(b, b) += g * dpsi_[static_cast<std::size_t>(e.b)];
-      jacobian_.coeffRef(a, b) -= g * dpsi_[static_cast<std::size_t>(e.b)];
-      jacobian_.coeffRef(b, a) -= g * dpsi_[static_cast<std::size_t>(e.a)];
+      jacobian_.coeffRef(a, a) -= h * edge_slope_a_[k];
+      jacobian_.coeffRef(a, b) -= h * edge_slope_b_[k];
+      jacobian_.coeffRef(b, a) += h * edge_slope_a_[k];
+      jacobian_.coeffRef(b, b) += h * edge_slope_b_[k];
     }
   }
 
@@ -349,6 +388,8 @@ class WaterTransport {
   Eigen::SparseMatrix<double> jacobian_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver_;
   mutable std::vector<double> psi_, dpsi_, surface_rate_, surface_slope_;
+  mutable std::vector<double> edge_conductance_, edge_slope_a_, edge_slope_b_;  // g, dq/dW_a, dq/dW_b per wall
+  mutable std::vector<std::pair<double, double>> membrane_;                   // f, df/dW per cell
   mutable double evaporation_ = 0.0;
 };
 
