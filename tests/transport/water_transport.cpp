@@ -217,6 +217,46 @@ TEST_CASE("membranes that close as their cell dries: the series conductance, con
   CHECK_THROWS_AS(bad.validate(), turgor::ParameterError);
 }
 
+TEST_CASE("Newton's Jacobian against finite differences of the rates") {
+  // A wrong Jacobian entry only slows Newton down, so no other test would see it. A 4 x 4
+  // block with a nonlinear law (van 't Hoff and a linear wall), vapour exchange, and membranes
+  // that close with the cells' moisture, at unequal waters: every entry of dF/dW against
+  // central differences of rates().
+  struct Law {
+    double w0, pi0, capacity;
+    [[nodiscard]] tt::CellPotential potential(int, double w) const {
+      return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
+    }
+  };
+  const auto layout = turgor::block_layout(4, 4, 80e-6);
+  const auto n = static_cast<std::size_t>(layout.cell_count());
+  for (const double b : {0.0, 0.3}) {
+    auto net = tt::hexagonal_network(layout, 457e-6, 100e-6, 1e-13, 0.03);
+    net.membranes = {b, 5.25, std::vector<double>(n, 1.6e-9)};
+    tt::WaterTransport transport(net, Law{1.6e-9, -200e3, 1e-15}, tt::VapourExchange{313.15, 0.4});
+    std::vector<double> w(n);
+    for (std::size_t i = 0; i < n; ++i) w[i] = (0.15 + 0.85 * static_cast<double>((7 * i) % n) / static_cast<double>(n)) * 1.6e-9;
+    const Eigen::MatrixXd j = transport.rate_jacobian(w);
+    double largest = 0.0, worst = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+      std::vector<double> up = w, down = w, ru(n), rd(n);
+      const double h = 1e-6 * w[c];
+      up[c] += h;
+      down[c] -= h;
+      (void)transport.rates(up, ru);
+      (void)transport.rates(down, rd);
+      for (std::size_t r = 0; r < n; ++r) {
+        const double fd = (ru[r] - rd[r]) / (2.0 * h);
+        largest = std::max(largest, std::abs(fd));
+        worst = std::max(worst, std::abs(fd - j(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c))));
+      }
+    }
+    CAPTURE(b);
+    CHECK(largest > 0.0);
+    CHECK(worst <= 1e-6 * largest);
+  }
+}
+
 TEST_CASE("a row of round cells with one evaporating end: the eigen-expansion to 1e-6") {
   // The capacity of a fresh apple cell from the round-cell oracle (A.2, A.3, A.8's spring with
   // a/b = 0, A.17, van 't Hoff: tests/support/round_cell_oracle.hpp).

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
@@ -133,6 +134,17 @@ class WaterTransport {
     check_size(w.size());
     evaluate(w, rate);
     return evaporation_;
+  }
+
+  /// dF/dW at w, F the rates of rates() [s^-1], dense: the Jacobian Newton's method uses
+  /// (I - h dF/dW), for checks against finite differences of rates().
+  [[nodiscard]] Eigen::MatrixXd rate_jacobian(std::span<const double> w) {
+    check_size(w.size());
+    std::vector<double> rate(w.size());
+    evaluate(w, rate);
+    assemble(1.0);
+    const auto n = static_cast<Eigen::Index>(w.size());
+    return Eigen::MatrixXd::Identity(n, n) - Eigen::MatrixXd(jacobian_);
   }
 
   /// The fastest exchange time of the network at w [s]: the smallest of
