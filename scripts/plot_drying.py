@@ -55,10 +55,15 @@ def main():
         return {L: [np.mean([float(r[key]) for r in by_time[t] if int(r["layer"]) == L]) for t in times]
                 for L in layers}
 
+    def layer_moisture():  # water over fresh water per layer, as the tissue's mean
+        def one(rows):
+            return sum(float(r["water_kg"]) for r in rows) / sum(float(r["water_kg"]) / float(r["x_over_x0"]) for r in rows)
+        return {L: [one([r for r in by_time[t] if int(r["layer"]) == L]) for t in times] for L in layers}
+
     # Drying curve.
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(hours, [float(r["x_over_x0_mean"]) for r in tissue], "k-", lw=2, label="tissue")
-    for L, v in layer_mean("x_over_x0").items():
+    for L, v in layer_moisture().items():
         ax.plot(hours, v, "--", label=f"layer {L}" + (" (boundary)" if L == 0 else ""))
     ax.set_xlabel(f"time [{unit}]")
     ax.set_ylabel("X/X0")
@@ -91,12 +96,15 @@ def main():
     xy = np.array([p for t in outlines.values() for c in t.values() for p in c])
     lo, hi = xy.min(axis=0) - 10, xy.max(axis=0) + 10
     cmap = plt.get_cmap("viridis")
+    # One colour scale for every frame, from 0 to the wettest cell (a cell can take up water
+    # and pass 1).
+    x_top = max(1.0, max(float(r["x_over_x0"]) for rows in by_time.values() for r in rows))
 
     def draw(ax, t):
         polys = [outlines[t][i] for i in sorted(outlines[t])]
         x = [float(r["x_over_x0"]) for r in sorted(by_time[t], key=lambda r: int(r["cell_id"]))]
         pc = PolyCollection(polys, array=np.array(x), cmap=cmap, edgecolors="k", linewidths=0.4)
-        pc.set_clim(0, 1)
+        pc.set_clim(0, x_top)
         ax.add_collection(pc)
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])

@@ -250,8 +250,9 @@ int run(const turgor::scene::Scene& scene, bool resume) {
       const auto& c = tissue.cell(i);
       const double x = run.cell_x(i);
       xs[i] = x;
-      (layout.layer[i] == 0 ? x_outer : x_inner) += x;
-      (layout.layer[i] == 0 ? n_outer : n_inner) += 1.0;
+      // Layer means weighted by the water, as the tissue's x_over_x0_mean is.
+      (layout.layer[i] == 0 ? x_outer : x_inner) += rs.water[i];
+      (layout.layer[i] == 0 ? n_outer : n_inner) += rs.law.fresh_water[i];
       const tt::CellPotential psi = rs.law.potential(static_cast<int>(i), rs.water[i]);
       const double pi = tt::osmotic_potential(rs.law.fresh_osmotic_potential, rs.law.fresh_water[i], rs.water[i]);
       const auto s = c.shape();

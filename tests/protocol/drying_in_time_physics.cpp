@@ -44,8 +44,9 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   c.air_temperature_c = 25.0;
   const double psi_air = -40e3;  // RH 0.99971: the cell stays turgid, every difference is small
   c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
-  // The split is first order in the water step: at 5e-4 the error of (1) below reached 1.02 %
-  // of the change at 3.4 tau, at 2.5e-4 0.65 %.
+  // The split is first order in the water step: at 5e-4 the error of (1) below reached 0.53 %
+  // of the change, at 2.5e-4 0.27 % (0.65 % before a step cut short by an output time stopped
+  // shrinking the next one).
   c.max_water_step = 2.5e-4;
   turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
 
@@ -63,7 +64,7 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
 
   struct Sample { double t, w, psi; };
   std::vector<Sample> samples{{0.0, w0, psi0}};
-  for (const double f : {0.5, 1.0, 2.0, 4.0}) {
+  for (const double f : {0.5, 1.0, 2.0, 4.0, 8.0}) {
     while (run.state().time < f * tau_oracle * (1.0 - 1e-12)) run.step(f * tau_oracle - run.state().time);
     REQUIRE(run.state().converged);
     const double w = run.state().water[0];
@@ -92,8 +93,11 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   // issue's 1 % is not met. The bound here (25 %) is the one this comparison can hold, and it
   // still fails for a missing term: without A.8's spring the capacity is 12 times larger.
   CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.25));
-  // (3) It tends to the equilibrium with the air: after 4 tau psi is within 3 % of psi_air.
-  CHECK(std::abs(last.psi - psi_air) <= 0.03 * std::abs(psi_air));
+  // (3) It tends to the equilibrium with the air: after 8 oracle tau (6.8 of its own, where
+  // the exponential leaves 0.1 %) psi is within 1 % of psi_air. (At 4 oracle tau, 3.4 of its
+  // own, an exact coupling would leave 3.4 %: the 3 % checked there before passed only by the
+  // split error's sign.)
+  CHECK(std::abs(last.psi - psi_air) <= 0.01 * std::abs(psi_air));
   // Conservation: the water lost is the evaporation integral.
   CHECK(std::abs((w0 - last.w) - run.state().evaporated) <= 1e-9 * (w0 - last.w));
 }

@@ -142,7 +142,9 @@ class DryingInTime {
   double step(double max_dt, std::stop_token stop = {}) {
     detail::require_positive("drying step max_dt [s]", max_dt);
     const std::size_t n = state_.water.size();
-    double dt = state_.next_step > 0.0 ? std::min(state_.next_step, max_dt) : max_dt;
+    const double wanted = state_.next_step > 0.0 ? state_.next_step : max_dt;
+    double dt = std::min(wanted, max_dt);
+    bool clipped = wanted > max_dt;  // cut short by the caller (an output time), not by the water
     std::vector<double> trial;
     double evaporated = 0.0;
     for (;;) {
@@ -153,11 +155,14 @@ class DryingInTime {
       for (std::size_t i = 0; i < n; ++i)
         change = std::max(change, std::abs(mechanical_x(i, trial[i]) - mechanics_x(i)));
       if (change <= conditions_.max_water_step) {
-        // The next try grows towards the step that would change a cell by 0.8 max_water_step.
-        state_.next_step = dt * std::clamp(0.8 * conditions_.max_water_step / std::max(change, 1e-300), 0.5, 2.0);
+        // The next try grows towards the step that would change a cell by 0.8 max_water_step;
+        // a step the caller cut short says nothing against the one that was wanted.
+        const double grown = dt * std::clamp(0.8 * conditions_.max_water_step / std::max(change, 1e-300), 0.5, 2.0);
+        state_.next_step = clipped ? std::max(grown, wanted) : grown;
         break;
       }
       dt *= 0.5 * conditions_.max_water_step / change;
+      clipped = false;
     }
     state_.water = std::move(trial);
     state_.transport_step = transport_.next_step();
