@@ -31,6 +31,15 @@ namespace {
 
 double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
+// A nonlinear cell: a linear wall of capacity C about W0 plus a concentrating solute (van 't
+// Hoff), psi = (W - W0)/C + Pi0 W0/W.
+struct Law {
+  double w0, pi0, capacity;
+  [[nodiscard]] tt::CellPotential potential(int, double w) const {
+    return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
+  }
+};
+
 }  // namespace
 
 TEST_CASE("water potential, activity and vapour: textbook values") {
@@ -125,12 +134,6 @@ TEST_CASE("transport between cells conserves water to 1e-12 and equalises the po
 TEST_CASE("evaporation bookkeeping: water lost equals the integral of the surface flux") {
   // A 6 x 6 block in air at 40 % RH, cells with a concentrating solute (van 't Hoff) and a
   // linear wall: nonlinear in both the law and the surface.
-  struct Law {
-    double w0, pi0, capacity;
-    [[nodiscard]] tt::CellPotential potential(int, double w) const {
-      return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
-    }
-  };
   const auto layout = turgor::block_layout(6, 6, 80e-6);
   auto net = tt::hexagonal_network(layout, 457e-6, 100e-6, 1e-13, 0.03);
   std::vector<double> w(static_cast<std::size_t>(layout.cell_count()), 1.6e-9);
@@ -174,12 +177,6 @@ TEST_CASE("membranes that close as their cell dries: the series conductance, con
   // The block of the bookkeeping test with closing membranes: water lost is still the
   // evaporation integral, the total is conserved without a surface, and the interior keeps
   // more water than with constant membranes (the dry outer layer passes less).
-  struct Law {
-    double w0, pi0, capacity;
-    [[nodiscard]] tt::CellPotential potential(int, double w) const {
-      return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
-    }
-  };
   const auto layout = turgor::block_layout(6, 6, 80e-6);
   const auto n = static_cast<std::size_t>(layout.cell_count());
   const auto run = [&](double b) {
@@ -222,12 +219,6 @@ TEST_CASE("Newton's Jacobian against finite differences of the rates") {
   // block with a nonlinear law (van 't Hoff and a linear wall), vapour exchange, and membranes
   // that close with the cells' moisture, at unequal waters: every entry of dF/dW against
   // central differences of rates().
-  struct Law {
-    double w0, pi0, capacity;
-    [[nodiscard]] tt::CellPotential potential(int, double w) const {
-      return {(w - w0) / capacity + tt::osmotic_potential(pi0, w0, w), 1.0 / capacity - pi0 * w0 / (w * w)};
-    }
-  };
   const auto layout = turgor::block_layout(4, 4, 80e-6);
   const auto n = static_cast<std::size_t>(layout.cell_count());
   for (const double b : {0.0, 0.3}) {
