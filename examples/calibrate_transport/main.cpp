@@ -210,8 +210,25 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   lm.setXtol(1e-10);
   lm.setFtol(1e-12);
   lm.setMaxfev(400);
-  // --evaluate-only: the model at the first guess, no fit (status reported as -1).
-  const int status = evaluate_only ? -1 : static_cast<int>(lm.minimize(q));
+  // --evaluate-only: the model at the first guess, no fit (status written as "none").
+  int status = 0;
+  if (!evaluate_only) {
+    try {
+      status = static_cast<int>(lm.minimize(q));
+    } catch (const std::exception& e) {  // e.g. a parameter driven to infinity
+      throw turgor::Error(std::string("calibrate_transport: the fit diverged: ") + e.what());
+    }
+    // Eigen's LevenbergMarquardtSpace::Status: 1-4 and 6-8 are its convergence criteria; 0
+    // (improper input), 5 (too many evaluations) and 9 are not.
+    namespace lms = Eigen::LevenbergMarquardtSpace;
+    const bool converged = (status >= lms::RelativeReductionTooSmall && status <= lms::CosinusTooSmall) ||
+                           (status >= lms::FtolTooSmall && status <= lms::GtolTooSmall);
+    if (!converged)
+      throw turgor::Error("calibrate_transport: the fit did not converge (Levenberg-Marquardt status " +
+                          std::to_string(status) + " after " + std::to_string(fit.evaluations) +
+                          " model runs); no output written");
+  }
+  const std::string status_text = evaluate_only ? std::string("none") : std::to_string(status);
 
   Eigen::VectorXd r(fit.values());
   fit(q, r);
@@ -224,7 +241,7 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   const double lp = std::pow(10.0, q(0)), hm = fit.mass_transfer(q);
   const double ln10 = std::log(10.0);
   const double lp_rel = ln10 * std::sqrt(cov(0, 0));
-  const double hm_rel = fit_surface ? ln10 * std::sqrt(cov(1, 1)) : 0.0;
+  const double hm_rel = fit_surface ? ln10 * std::sqrt(cov(1, 1)) : std::nan("");  // NaN: held
   const double correlation = fit_surface ? cov(0, 1) / std::sqrt(cov(0, 0) * cov(1, 1)) : 0.0;
 
   // Biot number of the column at the fresh state: the surface's conductance in water-potential
@@ -233,11 +250,13 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   const double surface_conductance = net.surface[0] * air.drive(0.0).derivative;
   const double column_conductance = net.edges.empty() ? 0.0 : net.edges[0].conductance / (column.cells - 1);
   const double biot = surface_conductance / column_conductance;
-  // The model's own diffusivity, D = 2 G pitch^2 dpsi/dW per cell, turgid (fresh) and flaccid
-  // (the first X/X0 at which the round cell has lost its turgor, and at X/X0 0.5).
+  // The model's own diffusivity near one state X/X0 of every cell, D = g pitch^2 dpsi/dW (g the
+  // wall's conductance there, with the membranes' factor): fresh (turgid) and at X/X0 0.5
+  // (slack). A linearisation only: a drying front spans potentials far beyond either (§8).
   const double w0 = column.law.fresh_water(), pitch = 1.5 * side;
   const auto model_diffusivity = [&](double x) {
-    return net.edges[0].conductance * pitch * pitch * column.law.potential(0, x * w0).derivative;
+    const double f = net.membranes.active() ? net.membranes.factor(0, x * w0).first : 1.0;
+    return net.edges[0].conductance * f * pitch * pitch * column.law.potential(0, x * w0).derivative;
   };
 
   std::filesystem::create_directories(out);
@@ -274,7 +293,7 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   std::snprintf(text, sizeof text,
                 "target: %s, D_eff %.4g m^2/s, half-thickness %.4g mm, %d samples to MR %.3g (%.4g h)\n"
                 "model: %d round cells in a column, hexagon side %.4g um, 50 degC, RH %.2f, membrane b %.4g kg/kg\n"
-                "fit: %s, Levenberg-Marquardt status %d, %d model runs\n"
+                "fit: %s, Levenberg-Marquardt status %s, %d model runs\n"
                 "L_p = %.3e m/(s Pa)  (+-%.2g %% from the fit)\n"
                 "h_m = %.3e m/s  (%s)\n"
                 "correlation(log L_p, log h_m) = %.3f\n"
@@ -282,7 +301,7 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
                 "Biot number (surface / column conductance, fresh) = %.3g\n"
                 "model diffusivity: turgid X/X0 1 %.3g m^2/s, flaccid X/X0 0.5 %.3g m^2/s\n",
                 synthetic.empty() ? "Fick slab" : "the model's own curve (--synthetic), sampled as Fick slab", diffusivity, half * 1e3, points, until_mr, times.back() / 3600.0, column.cells, side * 1e6,
-                conditions.relative_humidity, moisture_scale, evaluate_only ? "none (--evaluate-only)" : fit_surface ? "L_p and h_m" : "L_p (h_m held)", status,
+                conditions.relative_humidity, moisture_scale, evaluate_only ? "none (--evaluate-only)" : fit_surface ? "L_p and h_m" : "L_p (h_m held)", status_text.c_str(),
                 fit.evaluations, lp, 100.0 * lp_rel, hm,
                 hm_note,
                 correlation, rmse, r.cwiseAbs().maxCoeff(), biot, model_diffusivity(1.0), model_diffusivity(0.5));
@@ -293,7 +312,8 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
         {"permeability_m_per_s_pa", lp}, {"permeability_relative_sd", lp_rel}, {"mass_transfer_m_per_s", hm},
         {"mass_transfer_relative_sd", hm_rel}, {"correlation", correlation}, {"rmse", rmse},
         {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot}, {"permeability_moisture_scale", moisture_scale}, {"cells", static_cast<double>(column.cells)},
-        {"model_runs", static_cast<double>(fit.evaluations)}};
+        {"model_runs", static_cast<double>(fit.evaluations)},
+        {"lm_status", evaluate_only ? std::nan("") : static_cast<double>(status)}};
     for (const auto& [name, v] : rows) {
       std::string line = name;
       line += ',';

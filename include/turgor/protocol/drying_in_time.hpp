@@ -158,7 +158,8 @@ class DryingInTime {
         // The next try grows towards the step that would change a cell by 0.8 max_water_step;
         // a step the caller cut short says nothing against the one that was wanted.
         const double grown = dt * std::clamp(0.8 * conditions_.max_water_step / std::max(change, 1e-300), 0.5, 2.0);
-        state_.next_step = clipped ? std::max(grown, wanted) : grown;
+        const bool keep_wanted = clipped && change * wanted / dt <= conditions_.max_water_step;
+        state_.next_step = keep_wanted ? std::max(grown, wanted) : grown;
         break;
       }
       dt *= 0.5 * conditions_.max_water_step / change;
@@ -197,6 +198,9 @@ class DryingInTime {
   // The tissue's water network, with moisture-dependent membranes when the conditions ask.
   static transport::WaterNetwork network(const Tissue& tissue, const materials::Material& material,
                                          const transport::DryingConditions& c, const DryingRunState& state) {
+    if (state.water.size() != tissue.size() || state.law.fresh_water.size() != tissue.size())
+      throw ParameterError("drying state cell count", static_cast<double>(state.water.size()),
+                           "the tissue's " + std::to_string(tissue.size()));
     transport::WaterNetwork net = transport::hexagonal_network(tissue.layout(), material.cell.hexagon_perimeter,
                                                                material.cell.height, c.membrane_permeability,
                                                                c.mass_transfer_coefficient, c.faces);

@@ -51,6 +51,7 @@ struct MembraneDrying {
   [[nodiscard]] std::pair<double, double> factor(std::size_t i, double w) const {
     const double x = fresh_moisture * w / fresh_water[i];
     const double f = std::exp(-moisture_scale * (1.0 / x - 1.0 / fresh_moisture));
+    if (f == 0.0) return {0.0, 0.0};  // shut; x^2 may underflow too
     return {f, f * moisture_scale / (x * x) * fresh_moisture / fresh_water[i]};
   }
 };

@@ -61,7 +61,10 @@ class RoundCellWaterLaw {
     detail::require_positive("cell water W [kg]", w);
     const double v = w / rho_w_ + v_solids_;
     double lo = 1e-3 * r0_, hi = 2.0 * r0_;
-    while (volume(hi) < v) hi *= 2.0;  // the volume grows with R
+    for (int k = 0; volume(hi) < v; ++k) {  // the volume grows with R
+      if (k == 60) throw Error("turgor: RoundCellWaterLaw: no radius holds this water (the height law stops the volume growing)");
+      hi *= 2.0;
+    }
     for (int k = 0; k < 100; ++k) {
       const double m = 0.5 * (lo + hi);
       (volume(m) < v ? lo : hi) = m;

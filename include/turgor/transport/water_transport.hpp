@@ -286,9 +286,12 @@ class WaterTransport {
         const auto [fb, dfb] = membrane_[b];
         const double sum = fa + fb;
         if (sum > 0.0) {  // both membranes shut (f underflows for a cell dried to nothing): no flow
-          g = e.conductance * 2.0 * fa * fb / sum;
-          dg_a = e.conductance * 2.0 * fb * fb / (sum * sum) * dfa;
-          dg_b = e.conductance * 2.0 * fa * fa / (sum * sum) * dfb;
+          // In the ratios r = f / (f_a + f_b), which stay in [0, 1] where f_a and f_b are
+          // tiny (their squares would underflow to 0/0).
+          const double ra = fa / sum, rb = fb / sum;
+          g = e.conductance * 2.0 * fa * rb;
+          dg_a = e.conductance * 2.0 * rb * rb * dfa;
+          dg_b = e.conductance * 2.0 * ra * ra * dfb;
         } else {
           g = 0.0;
         }
