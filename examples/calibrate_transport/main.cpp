@@ -262,31 +262,17 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
   std::filesystem::create_directories(out);
   std::vector<std::vector<double>> profiles;
   const std::vector<double> best = model_curve(column, air, lp, hm, times, &profiles);
-  turgor::io::write_atomically(std::filesystem::path(out) / "calibration.csv", [&](std::ostream& o) {
-    o << "time_s,mr_target,mr_model,residual\n";
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      std::string line;
-      turgor::io::detail::append_csv_number(line, times[k]);
-      for (double v : {target[k], best[k], best[k] - target[k]}) {
-        line += ',';
-        turgor::io::detail::append_csv_number(line, v);
-      }
-      o << line << '\n';
-    }
-  });
-  turgor::io::write_atomically(std::filesystem::path(out) / "profile.csv", [&](std::ostream& o) {
-    o << "time_s,mr_model,cell,depth_um,x_over_x0\n";
-    for (std::size_t k = 0; k < times.size(); ++k)
-      for (std::size_t i = 0; i < profiles[k].size(); ++i) {
-        std::string line;
-        for (double v : {times[k], best[k], static_cast<double>(i), (static_cast<double>(i) + 0.5) * pitch * 1e6,
-                         profiles[k][i]}) {
-          if (!line.empty()) line += ',';
-          turgor::io::detail::append_csv_number(line, v);
-        }
-        o << line << '\n';
-      }
-  });
+  const std::filesystem::path dir(out);
+  turgor::io::CsvTable calibration({"time_s", "mr_target", "mr_model", "residual"});
+  turgor::io::CsvTable profile({"time_s", "mr_model", "cell", "depth_um", "x_over_x0"});
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    calibration.add_row({times[k], target[k], best[k], best[k] - target[k]});
+    for (std::size_t i = 0; i < profiles[k].size(); ++i)
+      profile.add_row({times[k], best[k], static_cast<double>(i), (static_cast<double>(i) + 0.5) * pitch * 1e6,
+                       profiles[k][i]});
+  }
+  calibration.write(dir / "calibration.csv");
+  profile.write(dir / "profile.csv");
   char hm_note[64] = "held";
   if (fit_surface) std::snprintf(hm_note, sizeof hm_note, "+-%.2g %% from the fit", 100.0 * hm_rel);
   char text[2048];
@@ -305,22 +291,17 @@ int run(double diffusivity, double thickness_mm, double until_mr, int points, bo
                 fit.evaluations, lp, 100.0 * lp_rel, hm,
                 hm_note,
                 correlation, rmse, r.cwiseAbs().maxCoeff(), biot, model_diffusivity(1.0), model_diffusivity(0.5));
-  turgor::io::write_atomically(std::filesystem::path(out) / "fit.txt", [&](std::ostream& o) { o << text; });
-  turgor::io::write_atomically(std::filesystem::path(out) / "fit.csv", [&](std::ostream& o) {
-    o << "quantity,value\n";
-    const std::pair<const char*, double> rows[] = {
-        {"permeability_m_per_s_pa", lp}, {"permeability_relative_sd", lp_rel}, {"mass_transfer_m_per_s", hm},
-        {"mass_transfer_relative_sd", hm_rel}, {"correlation", correlation}, {"rmse", rmse},
-        {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot}, {"permeability_moisture_scale", moisture_scale}, {"cells", static_cast<double>(column.cells)},
-        {"model_runs", static_cast<double>(fit.evaluations)},
-        {"lm_status", evaluate_only ? std::nan("") : static_cast<double>(status)}};
-    for (const auto& [name, v] : rows) {
-      std::string line = name;
-      line += ',';
-      turgor::io::detail::append_csv_number(line, v);
-      o << line << '\n';
-    }
-  });
+  turgor::io::write_atomically(dir / "fit.txt", [&](std::ostream& o) { o << text; });
+  turgor::io::CsvTable quantities({"quantity", "value"});
+  const std::pair<const char*, double> rows[] = {
+      {"permeability_m_per_s_pa", lp}, {"permeability_relative_sd", lp_rel}, {"mass_transfer_m_per_s", hm},
+      {"mass_transfer_relative_sd", hm_rel}, {"correlation", correlation}, {"rmse", rmse},
+      {"max_abs_residual", r.cwiseAbs().maxCoeff()}, {"biot", biot},
+      {"permeability_moisture_scale", moisture_scale}, {"cells", static_cast<double>(column.cells)},
+      {"model_runs", static_cast<double>(fit.evaluations)},
+      {"lm_status", evaluate_only ? std::nan("") : static_cast<double>(status)}};
+  for (const auto& [name, v] : rows) quantities.add_row({name, v});
+  quantities.write(dir / "fit.csv");
   std::fputs(text, stdout);
   return 0;
 }

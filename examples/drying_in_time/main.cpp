@@ -245,14 +245,14 @@ int run(const turgor::scene::Scene& scene, bool resume) {
     const auto& rs = run.state();
     const std::vector<double> evap = run.transport().evaporation(rs.water);
     std::vector<double> xs(n);
-    double x_outer = 0.0, x_inner = 0.0, n_outer = 0.0, n_inner = 0.0;
+    double w_outer = 0.0, w_inner = 0.0, w0_outer = 0.0, w0_inner = 0.0;  // water and fresh water per layer
     for (std::size_t i = 0; i < n; ++i) {
       const auto& c = tissue.cell(i);
       const double x = run.cell_x(i);
       xs[i] = x;
       // Layer means weighted by the water, as the tissue's x_over_x0_mean is.
-      (layout.layer[i] == 0 ? x_outer : x_inner) += rs.water[i];
-      (layout.layer[i] == 0 ? n_outer : n_inner) += rs.law.fresh_water[i];
+      (layout.layer[i] == 0 ? w_outer : w_inner) += rs.water[i];
+      (layout.layer[i] == 0 ? w0_outer : w0_inner) += rs.law.fresh_water[i];
       const tt::CellPotential psi = rs.law.potential(static_cast<int>(i), rs.water[i]);
       const double pi = tt::osmotic_potential(rs.law.fresh_osmotic_potential, rs.law.fresh_water[i], rs.water[i]);
       const auto s = c.shape();
@@ -273,7 +273,7 @@ int run(const turgor::scene::Scene& scene, bool resume) {
     const double water = run.water_total(), w0 = run.fresh_water_total();
     const double lost = w0 - water;
     tissue_csv.rows.push_back(csv({rs.time, water / w0, lost, rs.evaporated, water, (lost - rs.evaporated) / w0,
-                                   n_outer > 0 ? x_outer / n_outer : NAN, n_inner > 0 ? x_inner / n_inner : NAN,
+                                   w0_outer > 0 ? w_outer / w0_outer : NAN, w0_inner > 0 ? w_inner / w0_inner : NAN,
                                    static_cast<double>(rs.equilibria), static_cast<double>(rs.relaxation_steps),
                                    wall_before + seconds_since(started), rs.split_error * 1e-3}));
     const std::string vtp = "drying_" + std::to_string(st.output_index) + ".vtp";
