@@ -9,10 +9,10 @@
 /// slope s_i = dP/dW, plus the van 't Hoff osmotic potential of the cell's solutes
 /// (Pi0 < 0 at the fresh water W0_i). Between two equilibria the transport sees this law;
 /// after each, update() moves (W_i, P_i) to the new equilibrium and s_i to the secant of the
-/// last two (kept in [0, max_slope]; a step too small for a secant keeps the slope). The
-/// first slope comes from the round-cell equilibrium of the material (round_cell_slope), the
-/// taut cell's; a wrinkled cell's pressure hardly changes with its water, and the secant
-/// finds that.
+/// last two (kept in [-max_slope, max_slope]; a step too small for a secant keeps the slope).
+/// The first slope comes from the round-cell equilibrium of the material (round_cell_slope,
+/// turgor/transport/round_cell_law.hpp), the taut cell's; a wrinkled cell's pressure hardly
+/// changes with its water, and the secant finds that.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -23,6 +23,7 @@
 #include "turgor/cell/parameters.hpp"
 #include "turgor/cell/round_cell.hpp"
 #include "turgor/core/error.hpp"
+#include "turgor/transport/round_cell_law.hpp"
 #include "turgor/transport/water_potential.hpp"
 #include "turgor/transport/water_transport.hpp"
 
@@ -65,36 +66,5 @@ struct EquilibriumWaterLaw {
   }
 };
 static_assert(WaterPotentialLaw<EquilibriumWaterLaw>);
-
-/// dP/dW [Pa kg^-1] of the material's fresh round cell (turgor/cell/round_cell.hpp) along the
-/// water path of drying in time: the cell at P_T0 with its fresh segment length as A.8's L0',
-/// and the round cell holding 0.01 % less water (volume A(R) Z(lambda) smaller by that water's
-/// volume, X/X0 = 0.9999 in A.8), whose pressure is T / (R Z). With a/b > 0 the slope can be
-/// negative: the contraction tied to the cell's own X/X0 raises its pressure as it loses water.
-/// `height(lambda)` is the cell's height law [m]; `water_fraction` the water's share of the
-/// fresh contents by volume.
-[[nodiscard]] inline double round_cell_slope(const CellParameters& p, const std::function<double(double)>& height,
-                                             double water_fraction, double water_density = 1000.0) {
-  detail::require_in_half_open("water volume fraction", water_fraction, 0.0, 1.0);
-  const double n = p.wall_particles;
-  const double l0 = p.hexagon_perimeter / n;
-  const double chord = 2.0 * std::sin(pi / n);
-  const auto volume = [&](double r) { return regular_polygon_area(p.wall_particles, r) * height(chord * r / l0); };
-  const double r0 = solve_round_cell(p, {p.turgor, 1.0, 0.0}, height);
-  const double v0 = volume(r0);
-  const double w0 = water_density * water_fraction * v0;
-  const double delta = 1e-4;
-  const double v1 = v0 - delta * w0 / water_density;
-  double lo = 0.5 * r0, hi = r0;  // the volume grows with R
-  for (int k = 0; k < 200; ++k) {
-    const double m = 0.5 * (lo + hi);
-    (volume(m) < v1 ? lo : hi) = m;
-  }
-  const double r1 = 0.5 * (lo + hi);
-  const RoundCellState fresh{p.turgor, 1.0, chord * r0}, dried{p.turgor, 1.0 - delta, chord * r0};
-  const double p0 = round_cell_tension(p, fresh, r0) / (r0 * height(chord * r0 / l0));
-  const double p1 = round_cell_tension(p, dried, r1) / (r1 * height(chord * r1 / l0));
-  return (p0 - p1) / (delta * w0);
-}
 
 }  // namespace turgor::transport
