@@ -27,13 +27,17 @@ namespace tt = turgor::transport;
 TEST_CASE("one cell in humid air: the coupled run against the linear transport solution") {
   // A.8's contraction follows each cell's own X/X0; with a/b > 0 a turgid cell's potential
   // rises as it loses water (the wall squeezes it: docs/transport.md §6.1), so the linear check
-  // runs with a/b = 0, where A.8 is a spring about the fresh segment length.
-  turgor::materials::Material m = turgor::materials::apple_material(48);
+  // runs with a/b = 0, where A.8 is a spring about the fresh segment length. At the paper's 96
+  // wall particles and with the equilibria converged to 1e-5: at the default 1e-3 their
+  // pressure noise (about 200 Pa against a change of 40 kPa) took the split error to 1 %, and
+  // 48 wall particles leave the capacity 20 % off the round cell's (docs/transport.md §3).
+  turgor::materials::Material m = turgor::materials::apple_material(96);
   m.cell.contraction_ratio = 0.0;
   const turgor::TissueLayout layout = turgor::layout_from_positions(
       {{0, 0}}, turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
   turgor::Tissue tissue(m.cell, layout, m.tissue);
-  const turgor::RelaxationSettings settings = turgor::quasi_static_settings();
+  turgor::RelaxationSettings settings = turgor::quasi_static_settings();
+  settings.force_tolerance = settings.pressure_tolerance = 1e-5;
   REQUIRE(turgor::relax(tissue, turgor::fresh_inflation_settings(settings)).status ==
           turgor::RelaxationStatus::converged);
   tissue.set_fresh_reference();
@@ -44,9 +48,8 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   c.air_temperature_c = 25.0;
   const double psi_air = -40e3;  // RH 0.99971: the cell stays turgid, every difference is small
   c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
-  // The split is first order in the water step: at 5e-4 the error of (1) below reached 0.53 %
-  // of the change, at 2.5e-4 0.27 % (0.65 % before a step cut short by an output time stopped
-  // shrinking the next one).
+  // The split is first order in the water step: at 48 wall particles and 5e-4 the error of (1)
+  // below reached 0.53 % of the change, at 2.5e-4 0.27 %; at 96 and 2.5e-4, 0.63 %.
   c.max_water_step = 2.5e-4;
   turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
 
@@ -87,16 +90,17 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
                    << err << " of the change");
     CHECK(err <= 0.01);
   }
-  // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp). Measured 1.18: the SPH fluid
-  // fills 1.048 of the wall polygon (its water per volume is that much higher) and the discrete,
-  // bending wall of 48 particles is softer than the round one (docs/transport.md §3). The
-  // issue's 1 % is not met. The bound here (25 %) is the one this comparison can hold, and it
-  // still fails for a missing term: without A.8's spring the capacity is 12 times larger.
-  CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.25));
-  // (3) It tends to the equilibrium with the air: after 8 oracle tau (6.8 of its own, where
-  // the exponential leaves 0.1 %) psi is within 1 % of psi_air. (At 4 oracle tau, 3.4 of its
-  // own, an exact coupling would leave 3.4 %: the 3 % checked there before passed only by the
-  // split error's sign.)
+  // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp).
+  // Measured 1.031 (1.020 at the default tolerances, 1.0315 at 1e-7). The issue's 1 % is not
+  // met, and docs/transport.md §3 takes the 3 % apart: the fluid gives 8 % more water per wall
+  // volume than the wall encloses (the gap between the fluid and the wall narrows as the
+  // pressure rises), and the fluid's mean pressure is 2.6 % above Young-Laplace on the wall
+  // line, which makes the cell stiffer. The bound is the measured error with room for the
+  // tolerance's 1 %; it fails for a missing term (without A.8's spring the capacity is 12
+  // times larger) or a change of either effect by a few percent.
+  CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.05));
+  // (3) It tends to the equilibrium with the air: after 8 oracle tau (7.8 of its own, where
+  // the exponential leaves 0.04 %) psi is within 1 % of psi_air.
   CHECK(std::abs(last.psi - psi_air) <= 0.01 * std::abs(psi_air));
   // Conservation: the water lost is the evaporation integral.
   CHECK(std::abs((w0 - last.w) - run.state().evaporated) <= 1e-9 * (w0 - last.w));
