@@ -35,6 +35,8 @@ turgor_add_example(speed_accuracy)
 turgor_add_example(drying_in_time)
 # The transport's L_p and h_m fitted to an apple slice's drying curve (docs/transport.md §8).
 turgor_add_example(calibrate_transport)
+# One turgid cell's water capacity against the round cell's, taken apart (docs/transport.md §3).
+turgor_add_example(capacity_check)
 
 # Scene files through the program: --print-scene round trip, option overrides, refused files.
 if(TURGOR_BUILD_TESTS)

@@ -1,0 +1,156 @@
+// capacity_check: the water capacity dW/dpsi of one turgid SPH cell, from a coupled drying run,
+// against the round cell's, taken apart into its causes (docs/transport.md §3).
+//
+// The run is the coupled check of tests/protocol/drying_in_time_physics.cpp with its settings
+// open: one apple cell (a/b = 0, so that A.8 is a spring about the fresh segment length), fresh
+// and relaxed, dried by DryingInTime in air at 25 degC whose potential is --air-potential-kpa,
+// for 8 time constants of the round cell. Between the fresh state and the last equilibrium it
+// measures, for the wall polygon of mean radius R (the wall particles' mean distance from their
+// centroid), height Z, mean gauge pressure P and mean wall tension T:
+//
+//   capacity_ratio    (W - W0) / (psi - psi0) over the round cell's dW/dpsi at the fresh state
+//                     (turgor/transport/round_cell_law.hpp, the library's round cell);
+//   fluid_per_wall    the change of the fluid's volume sum(m/rho0), which the water W stands
+//                     for, over the change of the wall polygon's volume A Z;
+//   young_laplace     P R Z / T at the fresh state (1 for pressure acting on the wall line);
+//   tension_response  the change of T over that of the round cell's tension at the same R;
+//   fluid_fill        sum(m/rho) / (A Z) at the fresh state.
+//
+// The CellParameters options override the apple preset at --wall-particles, to show which
+// part of the cell sets which effect. One line of key=value pairs goes to standard output.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <optional>
+
+#include <turgor/cell/relaxation.hpp>
+#include <turgor/cell/round_cell.hpp>
+#include <turgor/materials/materials.hpp>
+#include <turgor/protocol/drying_in_time.hpp>
+#include <turgor/tissue/tissue.hpp>
+#include <turgor/transport/round_cell_law.hpp>
+#include <turgor/transport/water_potential.hpp>
+#include <turgor/turgor.hpp>
+
+namespace {
+
+namespace tt = turgor::transport;
+
+struct Snapshot {
+  double radius, area, height, fluid_volume, pressure, tension, fill;
+};
+
+template <class CellT>
+Snapshot snapshot(const CellT& cell) {
+  turgor::Vec2 centre = turgor::Vec2::Zero();
+  for (const turgor::Vec2& x : cell.wall().position) centre += x;
+  centre /= static_cast<double>(cell.wall().size());
+  double r = 0.0;
+  for (const turgor::Vec2& x : cell.wall().position) r += (x - centre).norm();
+  r /= static_cast<double>(cell.wall().size());
+  double v = 0.0;
+  for (double m : cell.fluid().mass) v += m / cell.parameters().fluid_density;
+  return {r, std::abs(cell.polygon_area()), cell.height(), v, cell.mean_pressure(), cell.mean_wall_tension(),
+          cell.fluid_fill()};
+}
+
+struct Options {
+  int wall_particles = 96;
+  double tolerance = 1e-5;
+  double air_potential_kpa = -40.0;
+  std::optional<double> contact_strength_ratio, smoothing_ratio, fluid_wall_contact_ratio, attraction_strength_ratio,
+      density_diffusion;
+};
+
+int run(const Options& o) {
+  if (!(o.tolerance > 0.0)) throw turgor::ParameterError("--tolerance", o.tolerance, "(0, inf)");
+  if (!(o.air_potential_kpa < 0.0 && o.air_potential_kpa > -1000.0))
+    throw turgor::ParameterError("--air-potential-kpa", o.air_potential_kpa, "(-1000, 0): a turgid cell in humid air");
+  turgor::materials::Material m = turgor::materials::apple_material(o.wall_particles);
+  m.cell.contraction_ratio = 0.0;
+  if (o.contact_strength_ratio) m.cell.contact_strength_ratio = *o.contact_strength_ratio;
+  if (o.smoothing_ratio) m.cell.smoothing_ratio = *o.smoothing_ratio;
+  if (o.fluid_wall_contact_ratio) m.cell.fluid_wall_contact_ratio = *o.fluid_wall_contact_ratio;
+  if (o.attraction_strength_ratio) m.cell.attraction_strength_ratio = *o.attraction_strength_ratio;
+  if (o.density_diffusion) m.cell.density_diffusion = *o.density_diffusion;
+  m.cell.validate();
+
+  const turgor::TissueLayout layout = turgor::layout_from_positions(
+      {{0, 0}}, turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
+  turgor::Tissue tissue(m.cell, layout, m.tissue);
+  turgor::RelaxationSettings settings = turgor::quasi_static_settings();
+  settings.force_tolerance = settings.pressure_tolerance = o.tolerance;
+  settings.max_steps = 5'000'000;
+  if (turgor::relax(tissue, turgor::fresh_inflation_settings(settings)).status != turgor::RelaxationStatus::converged)
+    throw turgor::Error("capacity_check: the fresh cell did not converge within 5e6 steps");
+  tissue.set_fresh_reference();
+  const auto method = turgor::materials::for_material(turgor::TransportDrying{}, m);
+  const turgor::protocol::DryingRunState fresh = turgor::protocol::fresh_drying_state(tissue, method.mass_rule);
+
+  tt::DryingConditions c;
+  c.air_temperature_c = 25.0;
+  const double psi_air = o.air_potential_kpa * 1e3;
+  c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
+  c.max_water_step = 2.5e-4;
+  turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
+
+  // The round cell: dW/dpsi = 1 / (dP/dW + dPi/dW) at the fresh state, dPi/dW = -Pi0 / W0.
+  using HeightLaw = typename turgor::Tissue::CellType::policies::height_law;
+  const auto height = [&](double lambda) { return HeightLaw{}.height(lambda, m.cell.height); };
+  const double phi_w = method.mass_rule.water_volume_fraction();
+  const tt::RoundCellWaterPath round(m.cell, height, phi_w, method.mass_rule.water_density);
+  const double slope = tt::round_cell_slope(m.cell, height, phi_w, method.mass_rule.water_density);
+  const double c_round = 1.0 / (slope - m.cell.osmotic_potential / round.fresh_water());
+
+  const double t_k = c.air_temperature_k();
+  const double e_slope = tt::saturation_vapour_density(t_k) * c.relative_humidity *
+                         tt::constants::water_molar_volume / (tt::constants::gas_constant * t_k);
+  const double surface = c.mass_transfer_coefficient * m.cell.hexagon_perimeter * m.cell.height;
+  const double until = 8.0 * c_round / (surface * e_slope);
+
+  const Snapshot s0 = snapshot(tissue.cell(0));
+  const double w0 = fresh.water[0], psi0 = fresh.law.potential(0, w0).psi;
+  while (run.state().time < until * (1.0 - 1e-12)) run.step(until - run.state().time);
+  if (!run.state().converged) throw turgor::Error("capacity_check: the last equilibrium did not converge");
+  const Snapshot s1 = snapshot(tissue.cell(0));
+  const double w1 = run.state().water[0], psi1 = run.state().law.potential(0, w1).psi;
+
+  const double chord_l0 = 2.0 * std::sin(turgor::pi / m.cell.wall_particles);
+  const double l_fresh = chord_l0 * s0.radius;  // cancels in the difference (A.8 is linear)
+  const auto round_tension = [&](double r) { return turgor::round_cell_tension(m.cell, {m.cell.turgor, 1.0, l_fresh}, r); };
+  std::printf(
+      "wall_particles=%d tolerance=%g capacity_ratio=%.4f fluid_per_wall=%.4f young_laplace=%.4f "
+      "tension_response=%.4f fluid_fill=%.4f w0_ratio=%.4f equilibria=%zu\n",
+      m.cell.wall_particles, o.tolerance, (w1 - w0) / (psi1 - psi0) / c_round,
+      (s1.fluid_volume - s0.fluid_volume) / (s1.area * s1.height - s0.area * s0.height),
+      s0.pressure * s0.radius * s0.height / s0.tension,
+      (s1.tension - s0.tension) / (round_tension(s1.radius) - round_tension(s0.radius)), s0.fill,
+      w0 / round.fresh_water(), static_cast<std::size_t>(run.state().equilibria));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The water capacity of one turgid SPH cell against the round cell's, taken apart (docs/transport.md §3)"};
+  Options o;
+  app.add_option("--wall-particles", o.wall_particles, "wall particles of the apple cell (a multiple of 6, >= 12)")
+      ->capture_default_str();
+  app.add_option("--tolerance", o.tolerance, "force and pressure tolerance of every equilibrium")->capture_default_str();
+  app.add_option("--air-potential-kpa", o.air_potential_kpa, "water potential of the air [kPa], (-1000, 0)")
+      ->capture_default_str();
+  app.add_option("--contact-strength-ratio", o.contact_strength_ratio, "CellParameters::contact_strength_ratio");
+  app.add_option("--smoothing-ratio", o.smoothing_ratio, "CellParameters::smoothing_ratio (h0/dx)");
+  app.add_option("--fluid-wall-contact-ratio", o.fluid_wall_contact_ratio, "CellParameters::fluid_wall_contact_ratio (r0/dx)");
+  app.add_option("--attraction-strength-ratio", o.attraction_strength_ratio, "CellParameters::attraction_strength_ratio");
+  app.add_option("--density-diffusion", o.density_diffusion, "CellParameters::density_diffusion");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "capacity_check: error: %s\n", e.what());
+    return 1;
+  }
+}
