@@ -36,12 +36,14 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 # The first run compiles PySPH's kernels (into ~/.pysph); it is not timed.
-OMP_NUM_THREADS=1 "$py" -m pysph.examples.dam_break_2d --no-openmp --max-steps 10 --disable-output > /dev/null 2>&1
+OMP_NUM_THREADS=1 "$py" -m pysph.examples.dam_break_2d --no-openmp --max-steps 10 --disable-output \
+  > warmup.txt 2>&1 || { cat warmup.txt >&2; echo "compare_pysph: PySPH's first run failed (above)" >&2; exit 1; }
 for r in $(seq 1 "$rounds"); do
   OMP_NUM_THREADS=1 "$py" -m pysph.examples.dam_break_2d --no-openmp --max-steps 300 --disable-output \
-    > "pysph_$r.txt" 2>&1
+    > "pysph_$r.txt" 2>&1 || { cat "pysph_$r.txt" >&2; echo "compare_pysph: PySPH failed in round $r (above)" >&2; exit 1; }
   "$bench" --benchmark_filter='^fluid_block/N:4096/' --benchmark_min_time=0.5 \
-    --benchmark_format=json --benchmark_out="turgor_$r.json" > /dev/null
+    --benchmark_format=json --benchmark_out="turgor_$r.json" > /dev/null \
+    || { echo "compare_pysph: turgor_bench failed in round $r" >&2; exit 1; }
   echo "compare_pysph: round $r of $rounds done" >&2
 done
 "$py" - "$rounds" <<'EOF'
@@ -50,9 +52,11 @@ rounds = int(sys.argv[1])
 pysph, turgor = [], {1: [], 2: []}
 for r in range(1, rounds + 1):
     text = open(f"pysph_{r}.txt").read()
-    run = float(re.search(r"Run took: ([0-9.eE+-]+) secs", text).group(1))
-    total = int(re.search(r"Total: (\d+)", text).group(1))
-    fluid = int(re.search(r"fluid: (\d+)", text).group(1))
+    found = [re.search(pattern, text) for pattern in
+             (r"Run took: ([0-9.eE+-]+) secs", r"Total: (\d+)", r"fluid: (\d+)")]
+    if not all(found):
+        sys.exit(f"compare_pysph: PySPH's output of round {r} has no 'Run took', 'Total' or 'fluid' line:\n{text}")
+    run, total, fluid = float(found[0].group(1)), int(found[1].group(1)), int(found[2].group(1))
     pysph.append((run / 300 / total * 1e9, run / 300 / fluid * 1e9, total, fluid))
     for b in json.load(open(f"turgor_{r}.json"))["benchmarks"]:
         threads = 2 if "threads:2" in b["name"] else 1

@@ -8,22 +8,32 @@
 // measures, for the wall polygon of mean radius R (the wall particles' mean distance from their
 // centroid), height Z, mean gauge pressure P and mean wall tension T:
 //
-//   capacity_ratio    (W - W0) / (psi - psi0) over the round cell's dW/dpsi at the fresh state
-//                     (turgor/transport/round_cell_law.hpp, the library's round cell);
+//   capacity_ratio    (W - W0) / (psi - psi0) over the same secant of the round cell
+//                     (turgor/transport/round_cell_law.hpp, the library's round cell) between
+//                     its fresh state and the same psi;
+//   tangent_ratio     the same over the round cell's tangent dW/dpsi at the fresh state (what
+//                     the test compares);
 //   fluid_per_wall    the change of the fluid's volume sum(m/rho0), which the water W stands
 //                     for, over the change of the wall polygon's volume A Z;
-//   young_laplace     P R Z / T at the fresh state (1 for pressure acting on the wall line);
+//   young_laplace     P R Z / T at the fresh state and at the last one (1 for pressure acting
+//                     on the wall line);
+//   pressure_response the change of P over that of T / (R Z): how much faster the fluid's
+//                     pressure follows the wall than Young-Laplace on the wall line;
 //   tension_response  the change of T over that of the round cell's tension at the same R;
-//   fluid_fill        sum(m/rho) / (A Z) at the fresh state.
+//   fluid_fill        sum(m/rho) / (A Z) at the fresh state;
+//   w0_ratio          the cell's fresh water over the round cell's;
+//   equilibria        mechanical equilibria of the run.
 //
 // The CellParameters options override the apple preset at --wall-particles, to show which
-// part of the cell sets which effect. One line of key=value pairs goes to standard output.
+// part of the cell sets which effect. One line of key=value pairs goes to standard output. The
+// tissue steps use OpenMP: set OMP_NUM_THREADS=1 for the single cell.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <string>
 
 #include <turgor/cell/relaxation.hpp>
 #include <turgor/cell/round_cell.hpp>
@@ -66,9 +76,13 @@ struct Options {
 
 int run(const Options& o) {
   if (!(o.tolerance > 0.0)) throw turgor::ParameterError("--tolerance", o.tolerance, "(0, inf)");
-  if (!(o.air_potential_kpa < 0.0 && o.air_potential_kpa > -1000.0))
-    throw turgor::ParameterError("--air-potential-kpa", o.air_potential_kpa, "(-1000, 0): a turgid cell in humid air");
   turgor::materials::Material m = turgor::materials::apple_material(o.wall_particles);
+  const double half_turgor_kpa = 0.5e-3 * m.cell.turgor;
+  if (!(o.air_potential_kpa < 0.0 && o.air_potential_kpa >= -half_turgor_kpa)) {
+    char range[96];
+    std::snprintf(range, sizeof range, "[%g, 0) kPa: -P_T0/2 keeps the cell turgid", -half_turgor_kpa);
+    throw turgor::ParameterError("--air-potential-kpa", o.air_potential_kpa, range);
+  }
   m.cell.contraction_ratio = 0.0;
   if (o.contact_strength_ratio) m.cell.contact_strength_ratio = *o.contact_strength_ratio;
   if (o.smoothing_ratio) m.cell.smoothing_ratio = *o.smoothing_ratio;
@@ -103,6 +117,7 @@ int run(const Options& o) {
   const tt::RoundCellWaterPath round(m.cell, height, phi_w, method.mass_rule.water_density);
   const double slope = tt::round_cell_slope(m.cell, height, phi_w, method.mass_rule.water_density);
   const double c_round = 1.0 / (slope - m.cell.osmotic_potential / round.fresh_water());
+  const tt::RoundCellWaterLaw round_law(m.cell, height, phi_w, method.mass_rule.water_density);
 
   const double t_k = c.air_temperature_k();
   const double e_slope = tt::saturation_vapour_density(t_k) * c.relative_humidity *
@@ -116,16 +131,31 @@ int run(const Options& o) {
   if (!run.state().converged) throw turgor::Error("capacity_check: the last equilibrium did not converge");
   const Snapshot s1 = snapshot(tissue.cell(0));
   const double w1 = run.state().water[0], psi1 = run.state().law.potential(0, w1).psi;
+  if (!(s1.pressure > 0.0))
+    throw turgor::Error("capacity_check: the cell went slack (P = " + std::to_string(s1.pressure) +
+                        " Pa at the last equilibrium); take a wetter --air-potential-kpa");
+  // The round cell's water at psi1, by bisection on its psi(W) (which rises with W while turgid).
+  const double wr0 = round_law.fresh_water(), psi_r0 = round_law.potential(0, wr0).psi;
+  double lo = 0.5 * wr0, hi = wr0;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (round_law.potential(0, mid).psi < psi1 ? lo : hi) = mid;
+  }
+  const double c_round_secant = (0.5 * (lo + hi) - wr0) / (psi1 - psi_r0);
+  const double c_sim = (w1 - w0) / (psi1 - psi0);
 
   const double chord_l0 = 2.0 * std::sin(turgor::pi / m.cell.wall_particles);
   const double l_fresh = chord_l0 * s0.radius;  // cancels in the difference (A.8 is linear)
   const auto round_tension = [&](double r) { return turgor::round_cell_tension(m.cell, {m.cell.turgor, 1.0, l_fresh}, r); };
   std::printf(
-      "wall_particles=%d tolerance=%g capacity_ratio=%.4f fluid_per_wall=%.4f young_laplace=%.4f "
-      "tension_response=%.4f fluid_fill=%.4f w0_ratio=%.4f equilibria=%zu\n",
-      m.cell.wall_particles, o.tolerance, (w1 - w0) / (psi1 - psi0) / c_round,
+      "wall_particles=%d tolerance=%g capacity_ratio=%.4f tangent_ratio=%.4f fluid_per_wall=%.4f "
+      "young_laplace=%.4f young_laplace_last=%.4f pressure_response=%.4f tension_response=%.4f fluid_fill=%.4f "
+      "w0_ratio=%.4f "
+      "equilibria=%zu\n",
+      m.cell.wall_particles, o.tolerance, c_sim / c_round_secant, c_sim / c_round,
       (s1.fluid_volume - s0.fluid_volume) / (s1.area * s1.height - s0.area * s0.height),
-      s0.pressure * s0.radius * s0.height / s0.tension,
+      s0.pressure * s0.radius * s0.height / s0.tension, s1.pressure * s1.radius * s1.height / s1.tension,
+      (s1.pressure - s0.pressure) / (s1.tension / (s1.radius * s1.height) - s0.tension / (s0.radius * s0.height)),
       (s1.tension - s0.tension) / (round_tension(s1.radius) - round_tension(s0.radius)), s0.fill,
       w0 / round.fresh_water(), static_cast<std::size_t>(run.state().equilibria));
   return 0;
@@ -139,7 +169,7 @@ int main(int argc, char** argv) {
   app.add_option("--wall-particles", o.wall_particles, "wall particles of the apple cell (a multiple of 6, >= 12)")
       ->capture_default_str();
   app.add_option("--tolerance", o.tolerance, "force and pressure tolerance of every equilibrium")->capture_default_str();
-  app.add_option("--air-potential-kpa", o.air_potential_kpa, "water potential of the air [kPa], (-1000, 0)")
+  app.add_option("--air-potential-kpa", o.air_potential_kpa, "water potential of the air [kPa], [-P_T0/2, 0)")
       ->capture_default_str();
   app.add_option("--contact-strength-ratio", o.contact_strength_ratio, "CellParameters::contact_strength_ratio");
   app.add_option("--smoothing-ratio", o.smoothing_ratio, "CellParameters::smoothing_ratio (h0/dx)");

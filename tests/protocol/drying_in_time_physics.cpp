@@ -8,6 +8,7 @@
 #include "../support/approx.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "turgor/cell/relaxation.hpp"
@@ -83,21 +84,26 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   // (transport between equilibria, each equilibrium correcting the pressure) to 1 % of the change.
   const double tau_sim = c_sim / (surface * e_slope);
   const double w_inf = w0 + c_sim * (psi_air - psi0);
-  for (const Sample& s : samples) {
+  // The first sample is the start and the last defines c_sim (and is judged by (3)): the
+  // check is at the three between.
+  for (std::size_t k = 1; k + 1 < samples.size(); ++k) {
+    const Sample& s = samples[k];
     const double exact = w_inf + (w0 - w_inf) * std::exp(-s.t / tau_sim);
     const double err = std::abs(s.w - exact) / std::abs(w0 - w_inf);
     MESSAGE("t = " << s.t << " s (" << s.t / tau_sim << " tau): W " << s.w << ", linear " << exact << ", error "
                    << err << " of the change");
     CHECK(err <= 0.01);
   }
-  // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp).
-  // Measured 1.031 (1.020 at the default tolerances, 1.0315 at 1e-7). The issue's 1 % is not
-  // met, and docs/transport.md §3 takes the 3 % apart: the fluid gives 8 % more water per wall
-  // volume than the wall encloses (the gap between the fluid and the wall narrows as the
-  // pressure rises), and the fluid's mean pressure is 2.6 % above Young-Laplace on the wall
-  // line, which makes the cell stiffer. The bound is the measured error with room for the
-  // tolerance's 1 %; it fails for a missing term (without A.8's spring the capacity is 12
-  // times larger) or a change of either effect by a few percent.
+  // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp): the
+  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0302 (1.020
+  // at the default tolerances, 1.0315 at 1e-7; the oracle's own secant over this range is 0.4 %
+  // below its tangent). The issue's 1 % is not met, and docs/transport.md §3 takes the 3 % apart:
+  // the fluid gives 8 % more water per wall volume than the wall encloses (its gap to the wall
+  // narrows as the pressure rises), and the fluid's pressure follows the wall 3.5 % faster than
+  // Young-Laplace on the wall line, which makes the cell stiffer. The bound is the measured
+  // error with room for the tolerance's 1 %. It fails for a missing term (without A.8's spring
+  // the capacity is 12 times larger) and for a change of either effect by a few percent, a fix
+  // included: without the pressure offset the ratio would be about 1.07 (the gap's 8 % left).
   CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.05));
   // (3) It tends to the equilibrium with the air: after 8 oracle tau (7.8 of its own, where
   // the exponential leaves 0.04 %) psi is within 1 % of psi_air.

@@ -32,6 +32,7 @@
 #include "turgor/transport/conditions.hpp"
 #include "turgor/transport/equilibrium_law.hpp"
 #include "turgor/transport/network.hpp"
+#include "turgor/transport/round_cell_law.hpp"
 #include "turgor/transport/surface.hpp"
 #include "turgor/transport/water_transport.hpp"
 

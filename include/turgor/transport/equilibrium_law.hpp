@@ -16,12 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
-#include "turgor/cell/parameters.hpp"
-#include "turgor/cell/round_cell.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/transport/round_cell_law.hpp"
 #include "turgor/transport/water_potential.hpp"

@@ -110,9 +110,7 @@ class RoundCellWaterLaw {
   /// CellParameters::osmotic_potential.
   RoundCellWaterLaw(const CellParameters& p, std::function<double(double)> height, double water_fraction,
                     double water_density = 1000.0)
-      : path_(p, std::move(height), water_fraction, water_density) {
-    if (!(p.osmotic_potential < 0.0))
-      throw ParameterError("osmotic potential Pi0 [Pa]", p.osmotic_potential, "(-inf, 0)");
+      : path_(checked(p), std::move(height), water_fraction, water_density) {
     const double w0 = path_.fresh_water();
     table_.resize(2 * table_steps + 1);
     table_[0] = 0.0;
@@ -155,6 +153,12 @@ class RoundCellWaterLaw {
   static constexpr int table_steps = 4000;  ///< table points per W0
 
  private:
+  static const CellParameters& checked(const CellParameters& p) {
+    if (!(p.osmotic_potential < 0.0))
+      throw ParameterError("osmotic potential Pi0 [Pa]", p.osmotic_potential, "(-inf, 0)");
+    return p;
+  }
+
   RoundCellWaterPath path_;
   std::vector<double> table_;  ///< exact_pressure at W = k W0 / table_steps
 };
