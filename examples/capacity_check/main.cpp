@@ -114,10 +114,9 @@ int run(const Options& o) {
   using HeightLaw = typename turgor::Tissue::CellType::policies::height_law;
   const auto height = [&](double lambda) { return HeightLaw{}.height(lambda, m.cell.height); };
   const double phi_w = method.mass_rule.water_volume_fraction();
-  const tt::RoundCellWaterPath round(m.cell, height, phi_w, method.mass_rule.water_density);
-  const double slope = tt::round_cell_slope(m.cell, height, phi_w, method.mass_rule.water_density);
-  const double c_round = 1.0 / (slope - m.cell.osmotic_potential / round.fresh_water());
   const tt::RoundCellWaterLaw round_law(m.cell, height, phi_w, method.mass_rule.water_density);
+  const double slope = tt::round_cell_slope(m.cell, height, phi_w, method.mass_rule.water_density);
+  const double c_round = 1.0 / (slope - m.cell.osmotic_potential / round_law.fresh_water());
 
   const double t_k = c.air_temperature_k();
   const double e_slope = tt::saturation_vapour_density(t_k) * c.relative_humidity *
@@ -157,7 +156,7 @@ int run(const Options& o) {
       s0.pressure * s0.radius * s0.height / s0.tension, s1.pressure * s1.radius * s1.height / s1.tension,
       (s1.pressure - s0.pressure) / (s1.tension / (s1.radius * s1.height) - s0.tension / (s0.radius * s0.height)),
       (s1.tension - s0.tension) / (round_tension(s1.radius) - round_tension(s0.radius)), s0.fill,
-      w0 / round.fresh_water(), static_cast<std::size_t>(run.state().equilibria));
+      w0 / round_law.fresh_water(), static_cast<std::size_t>(run.state().equilibria));
   return 0;
 }
 
