@@ -164,9 +164,6 @@ int run(const turgor::scene::Scene& scene, bool resume) {
   const std::size_t n = static_cast<std::size_t>(layout.cell_count());
   const double temperature = cond.air_temperature_k();
   const tt::VapourExchange air{temperature, cond.relative_humidity};
-  fs::create_directories(out / "snapshots");
-  fs::create_directories(out / "checkpoints");
-  fs::create_directories(out / "figures");
   const std::string scene_text = turgor::scene::to_toml(scene);
   // The tissue of output k is checkpoints/tissue_<k>.ckpt; state.txt, written after it, holds
   // k: a run stopped between the two resumes from the pair of the previous output.
@@ -175,6 +172,10 @@ int run(const turgor::scene::Scene& scene, bool resume) {
 
   const turgor::RelaxationSettings settings = turgor::scene::relaxation_settings(scene);
   turgor::Tissue tissue(material.cell, layout, material.tissue);
+  // Only once the tissue is built: a parameter it refuses leaves no output folders behind.
+  fs::create_directories(out / "snapshots");
+  fs::create_directories(out / "checkpoints");
+  fs::create_directories(out / "figures");
   RunState st;
   Lines drying_csv, tissue_csv, outlines_csv;
   std::vector<std::pair<double, std::string>> series;
@@ -353,6 +354,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"apple", "potato", "carrot", "grape"}))->capture_default_str();
   CLI::Option* o_res = app.add_option("--resolution", resolution, "48 / 96 / 192 wall particles per cell")
       ->check(CLI::IsMember({"coarse", "paper", "fine"}))->capture_default_str();
+  int wall_particles = defaults.cell.wall_particles;
+  CLI::Option* o_nw = app.add_option("--wall-particles", wall_particles,
+                                     "wall particles per cell, a multiple of 6 (instead of --resolution)")
+      ->check(CLI::Range(12, 100000))->excludes(o_res)->capture_default_str();
   CLI::Option* o_rows = app.add_option("--rows", rows, "block of R rows (with --columns) instead of the 23 cells")
       ->check(CLI::Range(1, 1000));
   CLI::Option* o_cols = app.add_option("--columns", columns, "block of C columns (with --rows)")->check(CLI::Range(1, 1000));
@@ -390,6 +395,7 @@ int main(int argc, char** argv) {
       scene.cell.wall_particles = sc::wall_particles(*sc::resolution_from_name(resolution));
       sc::detail::set_preset(scene, scene.material, scene.cell.wall_particles);
     }
+    if (o_nw->count() > 0) scene.cell.wall_particles = wall_particles;  // the preset's values do not depend on it
     if ((o_rows->count() > 0) != (o_cols->count() > 0))
       throw turgor::ParameterError("--rows and --columns (give both)", o_rows->count() > 0 ? rows : columns,
                                    "both or neither");
