@@ -30,6 +30,8 @@ def main():
             who = " and ".join(d for d, s in ((a.directory, sa), (b.directory, sb)) if s is None)
             print(f"| {mean:.3f} | - | {who} did not reach this mean X/X0 |||||")
             continue
+        if sorted(c["cell_id"] for c in sa[1]) != sorted(c["cell_id"] for c in sb[1]):
+            sys.exit("compare_drying_runs.py: the two runs have different cells (not the same layout)")
         ma = layer_means(sa[1], keys, water_weighted=("x_over_x0",))
         mb = layer_means(sb[1], keys, water_weighted=("x_over_x0",))
         if sorted(ma) != sorted(mb):

@@ -30,10 +30,15 @@ class Run:
         self.by_time = defaultdict(list)
         for r in read(f"{directory}/drying.csv"):
             self.by_time[float(r["time_s"])].append(r)
+        if not self.times or self.times[0] not in self.by_time:
+            sys.exit(f"{os.path.basename(sys.argv[0])}: {directory}/drying.csv has no rows for the first output")
+        # The fresh water of each cell, from the first output (the fresh tissue).
+        self.fresh_water = {int(r["cell_id"]): float(r["water_kg"]) for r in self.by_time[self.times[0]]}
 
     def at_mean(self, mean, keys):
         """(time, cells) where the tissue average first reaches `mean`, or None if it never does.
-        Each cell is a dict of its layer, its fresh water and `keys` interpolated."""
+        Each cell is a dict of its layer, id, fresh water (that of the first output) and `keys`
+        interpolated."""
         k = next((i for i in range(1, len(self.means)) if self.means[i] <= mean), None)
         if k is None or self.means[k - 1] < mean:
             return None
@@ -41,10 +46,12 @@ class Run:
         w = (self.means[k - 1] - mean) / span if span > 0 else 1.0
         a = {int(r["cell_id"]): r for r in self.by_time[self.times[k - 1]]}
         b = {int(r["cell_id"]): r for r in self.by_time[self.times[k]]}
+        if a.keys() != b.keys() or a.keys() != self.fresh_water.keys():
+            sys.exit(f"{os.path.basename(sys.argv[0])}: {self.directory}/drying.csv: the outputs at t = "
+                     f"{self.times[k - 1]} s and {self.times[k]} s do not hold the same cells as the first")
         cells = []
         for i in a:
-            c = dict(layer=int(a[i]["layer"]),
-                     fresh_water=float(a[i]["water_kg"]) / float(a[i]["x_over_x0"]))
+            c = dict(layer=int(a[i]["layer"]), cell_id=i, fresh_water=self.fresh_water[i])
             for q in keys:
                 c[q] = (1 - w) * float(a[i][q]) + w * float(b[i][q])
             cells.append(c)

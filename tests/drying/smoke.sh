@@ -67,7 +67,7 @@ if "$exe" --humidity 1.5 --out "$work/bad" 2> "$work/bad.log"; then echo "FAIL: 
 grep -q "relative_humidity" "$work/bad.log" || { echo "FAIL: the humidity error does not name it"; cat "$work/bad.log"; exit 1; }
 if "$exe" --rows 3 --out "$work/bad" 2> "$work/bad2.log"; then echo "FAIL: --rows without --columns accepted"; exit 1; fi
 grep -q "columns" "$work/bad2.log" || { echo "FAIL: the --rows error does not name --columns"; exit 1; }
-if "$exe" --wall-particles 25 --out "$work/bad3" 2> "$work/bad3.log"; then echo "FAIL: 25 wall particles accepted"; exit 1; fi
+if "$exe" "${common[@]}" --hours 0.004 --wall-particles 25 --out "$work/bad3" 2> "$work/bad3.log"; then echo "FAIL: 25 wall particles accepted"; exit 1; fi
 grep -q "wall_particles' = 25" "$work/bad3.log" || { echo "FAIL: the wall-particle error does not name it"; cat "$work/bad3.log"; exit 1; }
 [ ! -e "$work/bad3" ] || { echo "FAIL: a refused run left $work/bad3 behind"; exit 1; }
 echo "drying_in_time smoke: ok"
