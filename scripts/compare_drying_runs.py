@@ -36,10 +36,12 @@ def main():
         mb = layer_means(sb[1], keys, water_weighted=("x_over_x0",))
         if sorted(ma) != sorted(mb):
             sys.exit(f"compare_drying_runs.py: the runs have different layers ({sorted(ma)} and {sorted(mb)})")
-        for i, layer in enumerate(ma):
-            t = f"{sa[0]:.1f} / {sb[0]:.1f}" if i == 0 else ""
+        first = f"{mean:.3f}"
+        for layer in ma:
             cols = " | ".join(f"{ma[layer][k]:.3f} / {mb[layer][k]:.3f}" for k in keys)
-            print(f"| {mean:.3f} | {layer} | {t} | {cols} |" if i == 0 else f"| | {layer} | | {cols} |")
+            t = f"{sa[0]:.1f} / {sb[0]:.1f}" if first else ""
+            print(f"| {first} | {layer} | {t} | {cols} |")
+            first = ""
 
 
 if __name__ == "__main__":

@@ -68,7 +68,7 @@ def layer_means(cells, keys, water_weighted=()):
     for layer, cs in sorted(acc.items()):
         m = {}
         for k in keys:
-            if k in water_weighted and all("fresh_water" in c for c in cs):
+            if k in water_weighted:
                 m[k] = sum(c[k] * c["fresh_water"] for c in cs) / sum(c["fresh_water"] for c in cs)
             else:
                 m[k] = sum(float(c[k]) for c in cs) / len(cs)
