@@ -2,11 +2,13 @@
 // wrong, truncated or foreign file is refused with an IoError naming it.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -228,4 +230,58 @@ TEST_CASE("the checksum is FNV-1a 64") {
   CHECK(turgor::io::detail::fnv1a64("") == 0xcbf29ce484222325ull);
   CHECK(turgor::io::detail::fnv1a64("a") == 0xaf63dc4c8601ec8cull);
   CHECK(turgor::io::detail::fnv1a64("foobar") == 0x85944171f73967e8ull);
+}
+
+namespace {
+
+/// `bytes` (a tissue checkpoint) with the first bond's stored rest length multiplied by
+/// `factor` and the checksum rewritten, so only the bond comparison can refuse it.
+std::string with_first_rest_length_scaled(std::string bytes, double rest, double factor) {
+  const std::size_t field = bytes.find("bonds.rest_length");
+  REQUIRE(field != std::string::npos);
+  char pattern[sizeof(double)];
+  std::memcpy(pattern, &rest, sizeof rest);
+  const std::size_t at = bytes.find(std::string(pattern, sizeof pattern), field);
+  REQUIRE(at != std::string::npos);
+  const double scaled = rest * factor;
+  std::memcpy(bytes.data() + at, &scaled, sizeof scaled);
+  // Header: magic, format, byte order, version length and text, payload size, checksum.
+  const std::size_t version = 8 + 4 + 4 + 8;
+  const std::size_t checksum_at = version + turgor::io::checkpoint_turgor_version.size() + 8;
+  const std::size_t payload_at = checksum_at + 8;
+  const std::uint64_t sum = turgor::io::detail::fnv1a64(std::string_view(bytes).substr(payload_at));
+  std::memcpy(bytes.data() + checksum_at, &sum, sizeof sum);
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("a tissue checkpoint's bond rest lengths may differ from its layout's by rounding, not more") {
+  // Another build (-march=native, another compiler) computes the layout's rest lengths a few
+  // ulp apart; its files must load and keep their own lengths. A length off by 1e-6 is another
+  // layout and is refused, naming the bond.
+  const turgor::CellParameters p = turgor::materials::apple(24);
+  const turgor::TissueParameters tp{};
+  const turgor::Tissue t(p, turgor::block_layout(2, 2, turgor::lattice_pitch(p.hexagon_perimeter, tp.pectin_thickness)),
+                         tp);
+  const turgor::test::ScratchDir dir("checkpoint_bonds");
+  const auto file = dir.path / "tissue.ckpt";
+  turgor::io::save_checkpoint(file, t);
+  const std::string bytes = read_all(file);
+  const double rest = t.bonds().front().rest_length;
+
+  write_all(file, with_first_rest_length_scaled(bytes, rest, 1.0 + 4e-16));
+  const turgor::Tissue close = turgor::io::load_checkpoint<turgor::Tissue>(file);
+  CHECK(close.bonds().front().rest_length == rest * (1.0 + 4e-16));
+  CHECK(close.bonds().front().rest_length != rest);
+
+  write_all(file, with_first_rest_length_scaled(bytes, rest, 1.0 + 1e-6));
+  try {
+    (void)turgor::io::load_checkpoint<turgor::Tissue>(file);
+    FAIL("a rest length 1e-6 off was accepted");
+  } catch (const turgor::IoError& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("tissue.ckpt") != std::string::npos);
+    CHECK(msg.find("pectin bond 0's rest length") != std::string::npos);
+  }
 }

@@ -24,9 +24,11 @@
 /// time and step count; for a tissue also its parameters, its layout, the per-cell fresh areas
 /// and length scales, the boundary moisture and the pectin bonds. Derived constants
 /// (DerivedNumerics, the force laws) are rebuilt from the parameters, exactly as the
-/// constructor builds them, and the bonds the layout gives must equal the stored ones, so a
+/// constructor builds them, and the bonds the layout gives must join the same particles as the
+/// stored ones, with rest lengths equal to a relative 1e-9 (the stored ones are kept), so a
 /// loaded object continues bit for bit like the one that was saved (same build;
-/// tests/io/checkpoint.cpp).
+/// tests/io/checkpoint.cpp). A build with other floating-point flags loads the file, and
+/// continues it as that build would.
 #include <array>
 #include <bit>
 #include <cstdint>

@@ -2,6 +2,9 @@
 /// \file
 /// BasicTissue's checkpoint fields: its parameters and layout, and its state with the pectin
 /// bonds, which are compared with the ones its layout gives. Part of tissue/tissue.hpp.
+#include <cmath>
+#include <cstddef>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,9 +68,23 @@ void BasicTissue<Policies, TP>::visit_state(Archive& ar) {
   ar("bonds.particle_b", pb);
   ar("bonds.rest_length", rest);
   if constexpr (Archive::loading) {
-    if (ca != ca0 || pa != pa0 || cb != cb0 || pb != pb0 || rest != rest0)
-      ar.fail("its " + std::to_string(ca.size()) + " pectin bonds differ from the " +
+    if (ca != ca0 || pa != pa0 || cb != cb0 || pb != pb0 || rest.size() != rest0.size())
+      ar.fail("its " + std::to_string(ca.size()) + " pectin bonds join other particles than the " +
               std::to_string(ca0.size()) + " its layout gives");
+    // The rest lengths are compared to a relative 1e-9, not bit for bit: a build with other
+    // floating-point contraction (-march=native, another compiler) computes the layout's
+    // lengths a few ulp apart, and its checkpoints must still load. The saved lengths are
+    // then kept, so a resumed run continues as the one that wrote the file.
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      if (!(std::abs(rest[k] - rest0[k]) <= 1e-9 * std::abs(rest0[k]))) {
+        std::ostringstream m;
+        m.precision(17);
+        m << "pectin bond " << k << "'s rest length " << rest[k] << " m differs from the " << rest0[k]
+          << " m its layout gives";
+        ar.fail(m.str());
+      }
+      bonds_[k].rest_length = rest[k];
+    }
   }
 }
 
