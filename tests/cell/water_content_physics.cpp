@@ -134,6 +134,19 @@ TEST_CASE("water content, expelled branch (X/X0 = 0.8, P_T = P_T0 x^4): the valv
   CHECK(p == turgor::test::approx(p_t).epsilon(0.05));
   CHECK(volume(c) == turgor::test::approx(v_turgor).epsilon(0.02));
   CHECK(c.shape().solidity > 0.995);
+  // The valve shares the outflow by mass: every particle keeps the same fraction of its fresh
+  // mass (the rule's scaling times what the valve let out), though the fresh inflation left the
+  // masses unequal. Shared equally, the light particles would keep less.
+  const auto& m0 = fresh.fluid().mass;
+  const auto& m1 = c.fluid().mass;
+  REQUIRE(m0.size() == m1.size());
+  REQUIRE(*std::max_element(m0.begin(), m0.end()) > 1.2 * *std::min_element(m0.begin(), m0.end()));
+  const double kept = c.total_fluid_mass() / fresh.total_fluid_mass();
+  CHECK(kept < 0.999 * method.mass_rule.ratio(x));  // the valve did let water out
+  double spread = 0.0;
+  for (std::size_t i = 0; i < m0.size(); ++i) spread = std::max(spread, std::abs(m1[i] / m0[i] / kept - 1.0));
+  MESSAGE("fluid kept " << kept << ", largest particle deviation from it " << spread);
+  CHECK(spread < 1e-9);
 }
 
 TEST_CASE("water content, wrinkled branch (X/X0 = 0.3): the wall folds around the fluid, the water stays, no voids") {
