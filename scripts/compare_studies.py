@@ -7,22 +7,20 @@ it prints the worst max |rho/rho0 - 1| over the state's cells in each run, and t
 then the largest |B - A| of each quantity over all states. Use it to see what a change of model
 (a fluid modulus, a kernel) does to the study's numbers, with both runs made the same way.
 """
-import csv
 import os
 import sys
+
+from drying_runs import read
 
 GEOMETRY = [("A_A0", "A/A0"), ("R_R0", "R/R0"), ("solidity", "solidity")]
 
 
-def read(path):
-    if not os.path.isfile(path):
-        sys.exit(f"compare_studies.py: {path} not found (not a case_hardening_study output?)")
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
 def states(directory, material):
     """{(material, condition, X/X0): {"density": worst, "A_A0": ..., ...}} of one output."""
+    for name in ("study.csv", "summary.csv"):
+        path = os.path.join(directory, name)
+        if not os.path.isfile(path):
+            sys.exit(f"compare_studies.py: {path} not found (not a case_hardening_study output?)")
     out = {}
     for r in read(os.path.join(directory, "study.csv")):
         if material and r["material"] != material:

@@ -61,15 +61,15 @@ struct Osmosis {
     const bool valve = c.state.outflow_only;
     const bool per_particle = c.parameters.osmosis_per_particle && !valve;
     // One pass for the mean pressure (unless per particle) and, for the valve, the fluid's
-    // kinetic energy (valve implies the mean).
-    double mean = 0.0, ke = 0.0, density = 0.0, mass = 0.0;
+    // kinetic energy, mean density and mass (valve implies the mean).
+    double mean = 0.0, ke = 0.0, density = 0.0, total_mass = 0.0;
     if (!per_particle) {
       for (std::size_t i = 0; i < nf; ++i) {
         mean += f.pressure[i];
         if (valve) {
           ke += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
           density += f.density[i];
-          mass += f.mass[i];
+          total_mass += f.mass[i];
         }
       }
       mean /= static_cast<double>(nf);
@@ -78,7 +78,7 @@ struct Osmosis {
     const double gate = valve ? 1.0 / (1.0 + ke / (1e-5 * c.parameters.turgor * c.area * c.height)) : 1.0;
     return {OsmoticMassTransfer(c.state.permeability), f.density.data(), f.pressure.data(),
             cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential,
-            c.parameters.ambient_pressure, mean, static_cast<int>(nf), per_particle, valve, gate, f.mass.data(), density, mass};
+            c.parameters.ambient_pressure, mean, static_cast<int>(nf), per_particle, valve, gate, f.mass.data(), density, total_mass};
   }
   [[nodiscard]] TURGOR_ALWAYS_INLINE double mass_rate(std::size_t i) const noexcept {
     const double p_i = (per_particle ? pressure[i] : mean_pressure) - ambient;
