@@ -65,7 +65,10 @@ struct Point {
 /// reference keeps continuation and kinetic damping on: taken straight from fresh to 0.3 at
 /// its settings, fluid escaped the centre cell's wall (escape guard, step 7,100 of the dried
 /// state), and without kinetic damping the tissue's slow fluid sloshing holds KE/E_ref near
-/// 1e-6, ten times the reference's tolerance (docs/speed_accuracy.md).
+/// 1e-6, ten times the reference's tolerance (docs/speed_accuracy.md). The reference keeps
+/// the preset's K (60 MPa, where the density error is already <= 1 % at 96 wall particles): at
+/// K x 2 the coarse cell taken straight to 0.3 did not converge to the tolerance x 0.1, its
+/// force residual still at 1-4e-3 after 2,000,000 steps (smoke run, 48 wall particles).
 std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool tissue,
                          turgor::RelaxationSolver solver = turgor::RelaxationSolver::quasi_static) {
   const Config b{.wall_particles = base, .relaxation = solver};
@@ -100,7 +103,7 @@ std::vector<Point> sweep(int base, const std::set<std::string>& settings, bool t
   pts.push_back({"reference", "all", Config{.wall_particles = 2 * base,
                                             .kernel = "quartic",
                                             .dt_factor = 0.5,
-                                            .k_scale = 2.0,
+                                            .k_scale = 1.0,
                                             .tolerance_scale = 0.1,
                                             .kinetic_damping = tissue,
                                             .continuation = tissue,

@@ -74,12 +74,15 @@ TEST_CASE("reference: the fresh apple cell relaxes at the stable dt") {
   CHECK(r.dt_reductions == 0);
 }
 
-TEST_CASE("X/X0 = 0.05, fixed mass: the escape guard stops the run naming the particle") {
+TEST_CASE("X/X0 = 0.05, fixed mass: a guard stops the run naming the particle") {
+  // With K = 6 MPa the escape guard fired (a fluid particle outside its wall polygon); with the
+  // preset's 60 MPa the density guard fires first, at step 6,280 (|rho/rho0 - 1| = 0.304 > 0.3):
+  // the crushed cell squeezes its fluid either way (docs/extremes.md).
   const auto r = run("X/X0 = 0.05 fixed_mass", 200000);
   CHECK(r.outcome == Outcome::instability);
   CHECK(contains(r.message, "at step"));
   CHECK(contains(r.message, "fluid particle"));
-  CHECK(contains(r.message, "outside its wall polygon"));
+  CHECK((contains(r.message, "outside its wall polygon") || contains(r.message, "density error")));
 }
 
 TEST_CASE("X/X0 = 0.05, osmotic: a round equilibrium") {
@@ -102,10 +105,10 @@ TEST_CASE("zero turgor: P_T0 = 0 is refused; a state with P_T = Pi = 0 deflates 
   CHECK(r.area_over_hexagon > 1.0);       // ... toward the unstretched wall, slowly (osmosis)
 }
 
-TEST_CASE("K x 100: the osmosis dt limit sets the step, and the cell relaxes without a rescue") {
+TEST_CASE("K x 10: the osmosis dt limit sets the step, and the cell relaxes without a rescue") {
   // Before the osmosis limit existed (time_step.hpp) this case ran at lambda dt ~ 1.6 and was
   // rescued by one KE-guard halving (docs/extremes.md).
-  const auto r = run("K x 100", 200000);
+  const auto r = run("K x 10", 200000);
   check_equilibrium(r);
   CHECK(r.dt_reductions == 0);
   CHECK(r.limiting == "osmosis");
@@ -132,11 +135,16 @@ TEST_CASE("wall stiffness G x 100 relaxes; G x 0.01 inflates until fluid escapes
 }
 
 TEST_CASE("cells of 20 um and 500 um are the same scene at another size") {
-  for (const char* name : {"D = 20 um", "D = 500 um"}) {
-    const auto r = run(name, 200000);
-    check_equilibrium(r);
-    CHECK(r.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.01));
+  // The two sizes against each other within 1 %; against the reference within 2 %, since the
+  // reference stops early on the area-drift criterion while osmosis still inflates it slowly
+  // (K = 60 MPa: 1.2081 and 1.2044 against 1.1931 A_hex; docs/extremes.md).
+  const auto small = run("D = 20 um", 200000);
+  const auto large = run("D = 500 um", 200000);
+  for (const auto* r : {&small, &large}) {
+    check_equilibrium(*r);
+    CHECK(r->area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.02));
   }
+  CHECK(small.area_over_hexagon == turgor::test::approx(large.area_over_hexagon).epsilon(0.01));
 }
 
 TEST_CASE("viscosity x 1000: the viscous limit sets dt and the run reaches its cap") {
@@ -145,34 +153,41 @@ TEST_CASE("viscosity x 1000: the viscous limit sets dt and the run reaches its c
   CHECK(r.limiting == "viscous");
 }
 
-TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x is rescued by one halving or stops; 3 x stops") {
+TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x relaxes or is rescued or stops; 3 x is caught") {
   const auto at = run("dt = 1.5 x limit", 200000);
   check_equilibrium(at);
   CHECK(at.dt_reductions == 0);
-  // With K = 6 MPa the acoustic limit (15 ns) is just within 2 x the dashpot's (8 ns) that sets
-  // dt, so 2 x sits at the acoustic edge: one halving rescued it (as at K = 3 MPa) with A.2's
-  // alpha = 1/lambda below 1, and it diverged within 40 steps, before the KE guard could halve
-  // dt, with A.3's alpha there (docs/extremes.md). Either end is a documented one; what must hold
-  // is a rescue to the reference state or a stop that names the step and the particle.
+  // What sets dt at 24 wall particles changed with K. With 6 MPa the dashpot did (8 ns, the
+  // acoustic limit 15 ns just within 2 x it): 2 x sat at the acoustic edge, one halving rescued
+  // it with A.2's alpha = 1/lambda below 1 and it diverged within 40 steps with A.3's alpha,
+  // and 3 x stopped. With the preset's 60 MPa the osmosis limit (9.34 ns) and the acoustic one
+  // (9.55 ns) tie: 2 x (lambda dt = 2, the edge of the osmosis update) relaxed with no halving,
+  // and 3 x was rescued by one halving, at 1.189 A_hex against the reference's 1.193
+  // (docs/extremes.md). Every end is a documented one; what must hold at 2 x is an equilibrium
+  // or a stop that names the step and the particle, and at 3 x that a guard reacted.
+  const auto check_stop = [](const auto& r) {
+    CHECK(r.outcome == Outcome::instability);
+    CHECK(contains(r.message, "at step"));
+    CHECK(contains(r.message, "particle"));
+    CHECK(contains(r.message, "= "));
+  };
   const auto edge = run("dt = 2 x limit", 200000);
   if (edge.outcome == Outcome::equilibrium) {
     check_equilibrium(edge);
-    CHECK(edge.dt_reductions == 1);
-    // Its area (1.207 A_hex at 48 wall particles) is 1.2 % above the reference run's 1.193, as
-    // are the K x 100 and the 20/500 um cases (1.203-1.207): the reference stops early on the
-    // area-drift criterion while osmosis still inflates it slowly (docs/extremes.md); the area
-    // is therefore not compared here.
-    MESSAGE("rescued A/A_hex " << edge.area_over_hexagon << ", reference " << reference_area());
+    CHECK(edge.dt_reductions <= 1);
+    MESSAGE("2 x: A/A_hex " << edge.area_over_hexagon << ", reference " << reference_area() << ", halvings "
+                            << edge.dt_reductions);
   } else {
-    CHECK(edge.outcome == Outcome::instability);
-    CHECK(contains(edge.message, "at step"));
-    CHECK(contains(edge.message, "particle"));
+    check_stop(edge);
   }
   const auto lost = run("dt = 3 x limit", 200000);
-  CHECK(lost.outcome == Outcome::instability);
-  CHECK(contains(lost.message, "at step"));
-  CHECK(contains(lost.message, "particle"));
-  CHECK(contains(lost.message, "= "));
+  if (lost.outcome == Outcome::equilibrium) {
+    check_equilibrium(lost);
+    CHECK(lost.dt_reductions >= 1);  // rescued, not run through at 3 x the limit
+    CHECK(lost.area_over_hexagon == turgor::test::approx(reference_area()).epsilon(0.01));
+  } else {
+    check_stop(lost);
+  }
 }
 
 TEST_CASE("tissues: 1 cell relaxes like the cell; 400 cells step without NaN to their cap") {

@@ -51,7 +51,7 @@ TEST_CASE("the fresh inflation: quasi-static reaches the round cell at P = P_T0 
   const turgor::Cell& dynamic = fresh_cell();
   turgor::Cell qs(turgor::materials::apple(wall_particles));
   const double mass0 = qs.wall().mass;
-  const auto r = turgor::relax(qs, settings(turgor::RelaxationSolver::quasi_static));
+  const auto r = turgor::relax(qs, turgor::fresh_inflation_settings(settings(turgor::RelaxationSolver::quasi_static)));
   REQUIRE(r.converged());
   CHECK(r.solver == turgor::RelaxationSolver::quasi_static);
   CHECK(r.residuals.force < 1e-3);
@@ -66,7 +66,13 @@ TEST_CASE("the fresh inflation: quasi-static reaches the round cell at P = P_T0 
   const double analytic = turgor::regular_polygon_area(p.wall_particles, radius);
   MESSAGE("fresh area: quasi-static " << std::abs(qs.polygon_area()) / analytic << ", dynamic "
                                       << dynamic.fresh().area / analytic << " of the analytic round cell");
-  CHECK(std::abs(std::abs(qs.polygon_area()) / analytic - 1.0) < 0.01);
+  // At 48 wall particles and K = 60 MPa both solvers land about 1 % below the analytic cell
+  // (dynamic 0.9900, quasi-static 0.9886); over K = 6, 20, 60 MPa and P_amb = 0, 101 kPa the
+  // quasi-static fresh area spans 0.9886-0.9935 of it, the path spread of per-particle
+  // osmosis. At 96 wall particles it is 0.9932 (K = 60 MPa, either P_amb). So the coarse cell
+  // is held to 1.5 % of the analytic one, and to its own dynamics within 0.5 %.
+  CHECK(std::abs(std::abs(qs.polygon_area()) / analytic - 1.0) < 0.015);
+  CHECK(std::abs(std::abs(qs.polygon_area()) / dynamic.fresh().area - 1.0) < 0.005);
   CHECK(qs.shape().solidity > 0.999);
   // What the solver changed while it ran is back as the model has it, and the cell is at rest.
   CHECK(qs.wall().mass == mass0);
@@ -75,9 +81,18 @@ TEST_CASE("the fresh inflation: quasi-static reaches the round cell at P = P_T0 
 }
 
 TEST_CASE("a taut dried state (X/X0 = 0.6): the dynamics' equilibrium, the water kept") {
+  // On a 6 MPa fluid. With the preset's 60 MPa the dynamics do not settle in this state: at the
+  // stable step a wall-layer particle is compressed past the 30 % guard at step 1,480; at half
+  // of it the run ends its 1,000,000 steps at a force residual of 4.4 and KE/E_ref 0.03, a
+  // pressure oscillation that the step limits do not damp (docs/decisions.md). The quasi-static
+  // solver, which the programs use, is compared here with dynamics that do converge.
   const turgor::WaterContentDrying method{};
-  turgor::Cell d = fresh_cell();
-  turgor::Cell q = fresh_cell();
+  turgor::CellParameters p = turgor::materials::apple(wall_particles);
+  p.compression_modulus = 6.0e6;
+  turgor::Cell d(p);
+  REQUIRE(turgor::relax(d, settings(turgor::RelaxationSolver::dynamic)).converged());
+  d.set_fresh_reference();
+  turgor::Cell q = d;
   turgor::prepare_dried_state(d, 0.6, method);
   turgor::prepare_dried_state(q, 0.6, method);
   const auto rd = turgor::relax(d, settings(turgor::RelaxationSolver::dynamic));
@@ -118,7 +133,7 @@ TEST_CASE("the mass projection brings each particle's pressure (or the mean) to 
     const double before = c.mean_pressure() + s.osmotic_potential;
     REQUIRE(before > 0.04 * p.turgor);
     const double volume = c.fluid_fill();
-    // 0.05 P_T0 is 0.04 % of the mass at K = 6 MPa: one projection, below the 1 % cap. The
+    // 0.05 P_T0 is about 0.003 % of the mass at K = 60 MPa: one projection, below the 1 % cap. The
     // Tait law is linearised, so a second takes the rest.
     for (int i = 0; i < 2; ++i) {
       turgor::detail::project_mass(c);
@@ -203,11 +218,14 @@ TEST_CASE("a step cap under the residual criterion names the residuals that fail
   turgor::Cell c(turgor::materials::apple(wall_particles));  // the hexagon, far from equilibrium
   const double mass0 = c.wall().mass;
   turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
-  s.wall_inertia = 0.0;  // auto: heavier while it runs
+  // A wall 4x heavier while it runs, so there is a scope to undo. (The automatic factor,
+  // wall_inertia = 0, is 1 here: with K = 60 MPa the fluid's acoustic limit, 4.8 ns, is below
+  // the wall's, 8.0 ns, and a heavier wall would gain nothing.)
+  s.wall_inertia = 4.0;
   s.max_steps = 200;
   const auto r = turgor::relax(c, s);
   CHECK(r.status == turgor::RelaxationStatus::step_cap);
-  CHECK(r.wall_inertia > 1.0);
+  CHECK(r.wall_inertia == 4.0);
   const std::string msg = turgor::outcome_message(r, s);
   CHECK(msg.find("force residual") != std::string::npos);
   CHECK(msg.find("pressure balance") != std::string::npos);

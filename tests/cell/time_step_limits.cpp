@@ -21,12 +21,16 @@ turgor::Cell permeable_cell(double lp_scale) {
 
 }  // namespace
 
-TEST_CASE("osmosis limit: far from binding in the apple preset") {
-  const turgor::Cell cell = permeable_cell(1.0);
+TEST_CASE("osmosis limit: not binding in the apple preset at the paper's resolution") {
+  // The limit goes as 1 / (L_p c^2), the acoustic one as h / c. With K = 60 MPa, measured:
+  // at 96 wall particles osmosis 12.0 ns against the acoustic 2.39 ns (5.0x); at 48, 11.7
+  // against 4.77 ns (2.4x); at 24 the two tie (9.34 and 9.55 ns) and osmosis sets dt. With
+  // K = 6 MPa it was 5.9x at 24 wall particles.
+  turgor::CellParameters p = turgor::materials::apple(96);
+  const turgor::Cell cell(p);
   const turgor::TimeStepLimits t = cell.time_step_limits();
   CHECK(std::isfinite(t.osmosis));
-  // 5.9x at 24 wall particles with K = 6 MPa (the limit goes as 1/c^2: it was 11.7x at 3 MPa)
-  CHECK(t.osmosis > 5.0 * t.stable());
+  CHECK(t.osmosis > 2.0 * t.stable());
   CHECK(t.limiting() != std::string("osmosis"));
 }
 

@@ -27,9 +27,13 @@ namespace {
 
 constexpr int wall_particles = 48;
 
+/// The programs' solver (docs/solver.md): with K = 60 MPa the dynamic solver's transient into a
+/// dried state compresses wall-layer particles past 30 % (docs/decisions.md), the FIRE one does not.
+turgor::RelaxationSettings settings() { return turgor::quasi_static_settings(); }
+
 turgor::Cell relaxed_fresh(const turgor::CellParameters& p) {
   turgor::Cell c(p);
-  const auto r = turgor::relax(c);
+  const auto r = turgor::relax(c, turgor::fresh_inflation_settings(settings()));
   REQUIRE(r.status == turgor::RelaxationStatus::converged);
   c.set_fresh_reference();
   return c;
@@ -43,11 +47,11 @@ const turgor::Cell& fresh_cell() {
 /// Relaxes `c` at each X/X0 of `xs` in turn with `method`; returns the last report.
 template <class Method>
 turgor::RelaxationReport dry(turgor::Cell& c, std::initializer_list<double> xs, const Method& method,
-                             const turgor::RelaxationSettings& settings = {}) {
+                             const turgor::RelaxationSettings& s = settings()) {
   turgor::RelaxationReport r;
   for (double x : xs) {
     turgor::prepare_dried_state(c, x, method);
-    r = turgor::relax(c, settings);
+    r = turgor::relax(c, s);
     CHECK(r.status == turgor::RelaxationStatus::converged);
   }
   return r;
@@ -95,9 +99,9 @@ TEST_CASE("water content, round and taut branch: Young-Laplace at the measured p
   // Half the stable step: with k_wc = k_w the wall's step grows to 6.9 ns in this state, and at
   // that step the fluid's density runs away after ~110,000 steps (0.9, 48 wall particles) with
   // or without density diffusion; a coupling the step limits do not cover (open, docs/extremes.md).
-  turgor::RelaxationSettings settings;
-  settings.dt_factor = 0.5;
-  (void)dry(c, {x}, method, settings);
+  turgor::RelaxationSettings s = settings();
+  s.dt_factor = 0.5;
+  (void)dry(c, {x}, method, s);
   const auto d = turgor::protocol::measure_fluid(c, method.mass_rule);
   const double p = c.mean_pressure();
   MESSAGE("P " << p * 1e-3 << " kPa (P_T " << p_t * 1e-3 << "), water " << d.water_mass_ratio << ", solidity "
@@ -199,7 +203,7 @@ TEST_CASE("the fluid-wall attraction x0.1 moves A/A0 and P/P0 at X/X0 = 0.3 by <
       auto s = c.state();
       s.attraction_strength_ratio *= attraction;
       c.set_state(s);
-      CHECK(turgor::relax(c).status == turgor::RelaxationStatus::converged);
+      CHECK(turgor::relax(c, settings()).status == turgor::RelaxationStatus::converged);
     }
     const auto m = c.shape(), m0 = fresh.shape();
     return std::pair{m.area / m0.area, m.perimeter / m0.perimeter};

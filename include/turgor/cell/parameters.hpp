@@ -40,7 +40,7 @@ struct CellParameters {
   double contraction_ratio = 0.5;      ///< a/b of A.8
   // --- fluid ----------------------------------------------------------------------------
   double fluid_density = 1000.0;       ///< rho0 [kg m^-3]
-  double compression_modulus = 6.0e6;  ///< K [Pa]
+  double compression_modulus = 60.0e6;  ///< K [Pa]
   double viscosity = 0.05;             ///< mu [Pa s]
   /// delta of the delta-SPH density diffusion (terms/density_diffusion.hpp); 0 turns it off.
   double density_diffusion = 0.1;

@@ -50,13 +50,16 @@ inline constexpr double apple_fresh_stretch = 1.10;
   // only sets wall inertia, which does not change an equilibrium.
   p.fluid_density = 1000.0;
   p.wall_density = 1000.0;
-  // CALIBRATED (docs/parameters.md §6, scripts in docs/drying_methods.md): K = 6 MPa, the smallest
-  // of 3, 6 and 10 MPa for which the water-content apple cell at 96 wall particles keeps
-  // max |rho/rho0 - 1| <= 3 % in every state (3 MPa: 3.8-6.5 % at X/X0 = 0.3, in the layer next to
-  // the wall; 6 MPa: 1.7-2.3 %; 10 MPa: 1.3-1.8 %, but its X/X0 = 0.8 state sloshed for 274,500
-  // steps and let 4 % of the water out through the valve). It costs nothing: the acoustic step
-  // (7-14 ns) stays above the wall's (1.6-8 ns). Earlier: 3 MPa kept the change for 0.2 MPa below 1 %.
-  p.compression_modulus = 6.0e6;
+  // CALIBRATED (docs/decisions.md, "K = 60 MPa at 96 wall particles"; docs/findings.md): K is
+  // a numerical stiffness, the weakly compressible stand-in for water's 2.2 GPa, chosen by the
+  // density bound max |rho/rho0 - 1| <= 3 % in every cell of every state of the four-material
+  // study at 96 wall particles. At 6 MPa (the earlier default, chosen on the single apple cell)
+  // the tissues reached 4.0-7.1 %, in light particles of the layer next to the wall; at 60 MPa
+  // they stay at 0.3-1.1 %. 20 MPa was measured on the coarse carrot study only (4.2 %). The
+  // cost: the acoustic step (2.4 ns at 96) now sets dt in the fresh cell, and the fresh
+  // inflation takes about 3x the steps; the time-accurate (dynamic) solver did not settle in the
+  // dried states tried at 48 wall particles, the quasi-static one the programs use does.
+  p.compression_modulus = 60.0e6;
   // FOUND (qualitative): "higher viscosity compared to water"; 0.05 Pa s chosen (TRIAL).
   p.viscosity = 0.05;
   // FOUND (numerical): delta = 0.1, the value Molteni & Colagrossi (2009) and Antuono et al.

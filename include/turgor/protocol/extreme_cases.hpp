@@ -273,8 +273,8 @@ inline std::vector<Case> cases() {
                    if (!detail::capped(r, rep, set)) detail::note(r, rep);
                  });
                }});
-  c.push_back(detail::fresh_case("K x 100", "compression_modulus 3 MPa -> 300 MPa",
-                                 base_with([](CellParameters& p) { p.compression_modulus *= 100.0; })));
+  c.push_back(detail::fresh_case("K x 10", "compression_modulus 60 MPa -> 600 MPa",
+                                 base_with([](CellParameters& p) { p.compression_modulus *= 10.0; })));
   c.push_back(detail::fresh_case("G x 100", "shear_modulus 22.3 MPa -> 2.23 GPa",
                                  base_with([](CellParameters& p) { p.shear_modulus *= 100.0; })));
   c.push_back(detail::fresh_case("G x 0.01", "shear_modulus 22.3 MPa -> 223 kPa",
@@ -289,7 +289,7 @@ inline std::vector<Case> cases() {
                                  base_with([](CellParameters&) {}), 1.5));
   c.push_back(detail::fresh_case("dt = 1.5 x limit, no guards", "dt_factor 1.5, guard_interval 0",
                                  base_with([](CellParameters&) {}), 1.5, 0));
-  c.push_back(detail::fresh_case("dt = 2 x limit", "dt_factor 2: past the dashpot's explicit limit",
+  c.push_back(detail::fresh_case("dt = 2 x limit", "dt_factor 2: past the explicit limit of the term that sets dt",
                                  base_with([](CellParameters&) {}), 2.0));
   c.push_back(detail::fresh_case("dt = 3 x limit", "dt_factor 3",
                                  base_with([](CellParameters&) {}), 3.0));
