@@ -106,8 +106,8 @@ TEST_CASE("zero turgor: P_T0 = 0 is refused; a state with P_T = Pi = 0 deflates 
 }
 
 TEST_CASE("K x 10: the osmosis dt limit sets the step, and the cell relaxes without a rescue") {
-  // Before the osmosis limit existed (time_step.hpp) this case ran at lambda dt ~ 1.6 and was
-  // rescued by one KE-guard halving (docs/extremes.md).
+  // Its ancestor, K x 100 from 3 MPa, ran at lambda dt ~ 1.6 before the osmosis limit existed
+  // (time_step.hpp) and was rescued by one KE-guard halving (docs/extremes.md).
   const auto r = run("K x 10", 200000);
   check_equilibrium(r);
   CHECK(r.dt_reductions == 0);
@@ -157,8 +157,8 @@ TEST_CASE("dt at 1.5 x the stable limit still relaxes; 2 x relaxes or is rescued
   const auto at = run("dt = 1.5 x limit", 200000);
   check_equilibrium(at);
   CHECK(at.dt_reductions == 0);
-  // What sets dt at 24 wall particles changed with K. With 6 MPa the dashpot did (8 ns, the
-  // acoustic limit 15 ns just within 2 x it): 2 x sat at the acoustic edge, one halving rescued
+  // What sets dt at 24 wall particles changed with K. With 6 MPa the dashpot did (15.9 ns,
+  // the acoustic limit 30.2 ns just within 2 x it): 2 x sat at the acoustic edge, one halving rescued
   // it with A.2's alpha = 1/lambda below 1 and it diverged within 40 steps with A.3's alpha,
   // and 3 x stopped. With the preset's 60 MPa the osmosis limit (9.34 ns) and the acoustic one
   // (9.55 ns) tie: 2 x (lambda dt = 2, the edge of the osmosis update) relaxed with no halving,

@@ -3,8 +3,10 @@
 // criterion, and leaves the cell as the model has it (wall mass, dissipation, at rest).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/cell/drying.hpp"
@@ -212,6 +214,29 @@ TEST_CASE("quasi-static settings are refused by name") {
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.fixed_dt = 1e-9;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fixed_dt"), turgor::ParameterError);
+}
+
+TEST_CASE("the automatic wall inertia: the wall's step brought to the fluid's, never below the model's") {
+  // wall_inertia = 0 scales the wall mass by (t_acoustic / t_wall)^2, at least 1. With the
+  // preset's 60 MPa the acoustic limit (4.8 ns at 48 wall particles) is below the wall's
+  // (8.0 ns): the factor is 1. With a 6 MPa fluid (acoustic 15.1 ns) it is (15.1 / 8.0)^2.
+  const auto factor = [](double k) {
+    turgor::CellParameters p = turgor::materials::apple(wall_particles);
+    p.compression_modulus = k;
+    turgor::Cell c(p);
+    turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+    s.wall_inertia = 0.0;
+    s.max_steps = 50;
+    const turgor::TimeStepLimits t = c.time_step_limits();
+    const double wall = std::min(t.wall_spring, t.dashpot);
+    return std::pair{turgor::relax(c, s).wall_inertia, (t.acoustic / wall) * (t.acoustic / wall)};
+  };
+  const auto [stiff, stiff_expected] = factor(60.0e6);
+  CHECK(stiff_expected < 1.0);
+  CHECK(stiff == 1.0);
+  const auto [soft, soft_expected] = factor(6.0e6);
+  CHECK(soft_expected > 3.0);
+  CHECK(soft == doctest::Approx(soft_expected).epsilon(1e-12));
 }
 
 TEST_CASE("a step cap under the residual criterion names the residuals that failed; the scope is undone") {

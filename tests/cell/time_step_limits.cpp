@@ -30,7 +30,7 @@ TEST_CASE("osmosis limit: not binding in the apple preset at the paper's resolut
   const turgor::Cell cell(p);
   const turgor::TimeStepLimits t = cell.time_step_limits();
   CHECK(std::isfinite(t.osmosis));
-  CHECK(t.osmosis > 2.0 * t.stable());
+  CHECK(t.osmosis > 4.0 * t.stable());
   CHECK(t.limiting() != std::string("osmosis"));
 }
 

@@ -23,10 +23,10 @@ awk -F, 'NR > 1 && $2 != "reference" { if ($10 == "" || $13 == "" || ($10 + $11 
 # A/A0 of the water-content apple cell at X/X0 = 0.3 lies in the band the single cell gives
 # elsewhere, for the runs that dry through the states. The 24-particle cell taken straight from
 # fresh to 0.3 (continuation off) folds further with K = 60 MPa (A/A0 0.264, solidity 0.84,
-# against 0.345 through the states): it is only held to be a shrunken cell.
+# against 0.345 through the states); it is held to [0.2, 0.45].
 awk -F, 'NR > 1 && $2 != "continuation" { if ($6 < 0.3 || $6 > 0.7) bad = 1 }
-         NR > 1 && $2 == "continuation" { if (!($6 > 0.1 && $6 < 1.0)) bad = 1 } END { exit bad }' "$csv" ||
-  fail "A/A0 out of [0.3, 0.7] (continuation off: (0.1, 1))"
+         NR > 1 && $2 == "continuation" { if ($6 < 0.2 || $6 > 0.45) bad = 1 } END { exit bad }' "$csv" ||
+  fail "A/A0 out of [0.3, 0.7] (continuation off: [0.2, 0.45])"
 find "$work/run" -name '*.tmp*' | grep -q . && fail "temporary file left"
 
 # --resume over the finished sweep loads every state from its checkpoint: the same rows (but

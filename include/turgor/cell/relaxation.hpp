@@ -121,8 +121,8 @@ struct RelaxationSettings {
   /// dashpot limits reach the fluid's acoustic one, at most `max_wall_inertia`. Measured on
   /// the coarse apple tissue (docs/solver.md): the fresh inflation took 31k steps with 0 and
   /// over 100k with 1, but a wrinkling dried state 72k with 0 and 39k with 1, because its
-  /// slow fold modes carry the wall's inertia. 1 by default; the programs use 0 for fresh
-  /// states.
+  /// slow fold modes carry the wall's inertia (K = 6 MPa; with 60 MPa the acoustic limit is
+  /// the shorter, and 0 gives 1). 1 by default; the programs use 0 for fresh states.
   double wall_inertia = 1.0;
   double max_wall_inertia = 100.0;
   FireSettings fire{};                  ///< quasi-static: FIRE's parameters
@@ -131,8 +131,9 @@ struct RelaxationSettings {
   std::size_t escape_interval = 100;    ///< steps between escape checks (O(n_f n_w)); 0 = off
   double max_density_error = 0.3;       ///< density guard (stop): max |rho/rho0 - 1| allowed
   /// KE guard (reduce dt): KE/E_ref allowed. A backstop for what the growth test misses:
-  /// 100 E_ref is the fluid moving at about the sound speed (KE/E_ref ~ 7K/(2 P_T0) = 52 for
-  /// apple). It was 1: a 7-cell tissue taken from fresh straight to X/X0 = 0.3 peaks at
+  /// 100 E_ref was the fluid moving at about the sound speed with K = 6 MPa (KE/E_ref ~
+  /// 7K/(2 P_T0) = 105 for apple; 1,050 at today's 60 MPa, so 100 E_ref is a tenth of it).
+  /// It was 1: a 7-cell tissue taken from fresh straight to X/X0 = 0.3 peaks at
   /// KE/E_ref = 1.0003 in its legitimate first transient; the guard fired four times, cut dt
   /// 16-fold and then stopped the run (tests/tissue/tissue_physics.cpp).
   double max_kinetic_energy = 100.0;

@@ -20,8 +20,9 @@
 ///                -(A_c L_p rho_i / n_f)(P_i + Pi) adds (rho_i / m_i) dm_i/dt to d rho_i/dt
 ///                (A.14) and dP = c^2 d rho, so a pressure error decays as exp(-lambda t); the
 ///                explicit update of it is stable for lambda dt < 2, and the limit keeps
-///                lambda dt <= 1 (no overshoot). Far from binding in the presets; it binds
-///                when L_p or K is raised a hundredfold (docs/extremes.md).
+///                lambda dt <= 1 (no overshoot). With K = 60 MPa it is 5x the stable step
+///                in the fresh apple cell at 96 wall particles, 2.4x at 48, and at 24 it
+///                ties with the acoustic limit (docs/decisions.md, "Stable dt").
 ///
 /// All limits are reported so a user sees which term sets dt.
 #include <algorithm>
