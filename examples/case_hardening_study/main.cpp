@@ -30,6 +30,7 @@ struct Options {  // the command line; the effective values are read back from t
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
   std::size_t max_steps = 400000;
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
+  double fluid_damping = 1.0;
   bool figures = true, resume = false;
 };
 
@@ -107,6 +108,10 @@ int main(int argc, char** argv) {
                  "steps between kinetic-damping samples in the dried states (0 = off)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))->capture_default_str();
   o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
+  auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
+                              "factor on the fluid's viscosity while the quasi-static solver relaxes "
+                              "(faster wrinkled states; docs/solver.md)")
+      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
                                        "DIR/checkpoints are loaded, not recomputed");
@@ -128,6 +133,7 @@ int main(int argc, char** argv) {
     if (o_relax->count()) scene.relaxation.solver = *sc::solver_from_name(opt.relaxation);
     if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
+    if (o_fd->count()) scene.relaxation.fluid_damping = opt.fluid_damping;
     if (o_fig->count()) scene.output.figures = opt.figures;
     sc::validate(scene, scene_file.empty() ? std::string("the command line")
                                            : scene_file + " and the command line");

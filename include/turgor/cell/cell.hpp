@@ -189,6 +189,17 @@ class BasicCell {
   }
   [[nodiscard]] double dissipation() const noexcept { return dissipation_; }
 
+  /// Multiplies the fluid's viscosity (A.11) by `factor` in [1, max_fluid_damping], on top of
+  /// set_dissipation, and its stable-step limit with it. Like the dissipation it vanishes at
+  /// rest; the quasi-static solver raises it while it relaxes (FireSettings::fluid_damping) and
+  /// puts it back at the end. Not part of a checkpoint: save at 1.
+  void set_fluid_damping(double factor) {
+    detail::require_in_closed("fluid damping factor", factor, 1.0, max_fluid_damping);
+    fluid_damping_ = factor;
+  }
+  [[nodiscard]] double fluid_damping() const noexcept { return fluid_damping_; }
+  static constexpr double max_fluid_damping = 1000.0;
+
   /// Records the current (relaxed fresh) state as the reference of every later state.
   void set_fresh_reference() {
     const std::size_t nw = wall_.size();
@@ -362,7 +373,7 @@ class BasicCell {
                            fluid_,         length_scale_,   damping_,        h_,
                            height_,        1.0 / height_,   perimeter,       std::abs(signed_area),
                            signed_area < 0.0 ? -1.0 : 1.0,  pressure_term_, inverse_density_,
-                           dissipation_};
+                           dissipation_,   fluid_damping_};
   }
 
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.
@@ -387,6 +398,7 @@ class BasicCell {
   std::vector<double> stored_density_rate_, stored_mass_rate_;
   double damping_ = 0.0;
   double dissipation_ = 1.0;
+  double fluid_damping_ = 1.0;
   double initial_diameter_ = 0.0;
   double height_ = 0.0;
   double previous_height_ = 0.0;

@@ -99,7 +99,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
   t.acoustic = TimeStepLimits::cfl * h_ / (c + std::sqrt(v2_max));
   if (params_.viscosity > 0.0)
-    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() / params_.viscosity;
+    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() / (params_.viscosity * fluid_damping_);
   double k_max = 0.0, len_min = INFINITY;
   const std::size_t nw = wall_.size();
   for (std::size_t k = 0; k < nw; ++k) {

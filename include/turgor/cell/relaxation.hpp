@@ -211,6 +211,7 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_in_closed("fire.dt_start (/ stable dt)", s.fire.dt_start, s.fire.dt_min, s.fire.dt_max);
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
+    detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, 1000.0);
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -242,18 +243,24 @@ namespace detail {
 
 /// The quasi-static solver's changes to a system while it relaxes, undone by restore() or the
 /// destructor: every wall particle's mass times `inertia` (gamma follows the mass,
-/// set_wall_mass) and every velocity-dependent force times `dissipation` (set_dissipation).
-/// Neither changes an equilibrium.
+/// set_wall_mass), every velocity-dependent force times `dissipation` (set_dissipation) and
+/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping). None changes an
+/// equilibrium.
 template <class S>
 class QuasiStaticScope {
  public:
-  QuasiStaticScope(S& system, double inertia, double dissipation) : system_(system) {
+  QuasiStaticScope(S& system, double inertia, double dissipation, double fluid_damping = 1.0) : system_(system) {
     previous_dissipation_ = system_.dissipation();
-    for_each_guarded_cell(system_, [&](std::size_t, auto& c) { masses_.push_back(c.wall().mass); });
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
+      masses_.push_back(c.wall().mass);
+      fluid_damping_.push_back(c.fluid_damping());
+    });
     active_ = true;
     if (inertia != 1.0)
       for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i] * inertia); });
     system_.set_dissipation(dissipation);
+    if (fluid_damping != 1.0)
+      for_each_guarded_cell(system_, [&](std::size_t, auto& c) { c.set_fluid_damping(fluid_damping); });
   }
   ~QuasiStaticScope() {
     try {
@@ -266,13 +273,17 @@ class QuasiStaticScope {
   void restore() {
     if (!active_) return;
     system_.set_dissipation(previous_dissipation_);
-    for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i]); });
+    for_each_guarded_cell(system_, [&](std::size_t i, auto& c) {
+      c.set_wall_mass(masses_[i]);
+      c.set_fluid_damping(fluid_damping_[i]);
+    });
     active_ = false;
   }
 
  private:
   S& system_;
   std::vector<double> masses_;
+  std::vector<double> fluid_damping_;
   double previous_dissipation_ = 1.0;
   bool active_ = false;
 };
@@ -319,7 +330,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
-    scope.emplace(cell, r.wall_inertia, s.fire.dissipation);
+    scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping);
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
     cell.compute_rates();  // the accelerations with the scope's masses and dissipation
   }

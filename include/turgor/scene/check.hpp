@@ -114,6 +114,7 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
   r.pressure_tolerance = s.relaxation.pressure_tolerance;
   r.area_drift_tolerance = s.relaxation.area_drift_tolerance;
   r.kinetic_energy_tolerance = s.relaxation.kinetic_energy_tolerance;
+  r.fire.fluid_damping = s.relaxation.fluid_damping;
   if (r.force_tolerance > 0.0) r.check_interval = quasi_static_settings().check_interval;
   return r;
 }

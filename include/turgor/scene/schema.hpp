@@ -127,6 +127,8 @@ struct RelaxationSection {
   double pressure_tolerance = quasi_static_settings().pressure_tolerance;
   double area_drift_tolerance = RelaxationSettings{}.area_drift_tolerance;
   double kinetic_energy_tolerance = RelaxationSettings{}.kinetic_energy_tolerance;
+  /// Factor on the fluid's viscosity while the quasi-static solver relaxes (FireSettings::fluid_damping).
+  double fluid_damping = quasi_static_settings().fire.fluid_damping;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
 };
 
@@ -186,7 +188,7 @@ inline constexpr std::array<Field<Scene>, 2> scene_fields{{
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
-inline constexpr std::array<Field<RelaxationSection>, 6> relaxation_fields{{
+inline constexpr std::array<Field<RelaxationSection>, 7> relaxation_fields{{
     {.name = "max_steps", .member = &RelaxationSection::max_steps,
      .range = range::closed(1, 100000000), .meaning = "step cap per state",
      .scene = {"max_steps"}},
@@ -209,6 +211,10 @@ inline constexpr std::array<Field<RelaxationSection>, 6> relaxation_fields{{
     {.name = "kinetic_energy_tolerance", .member = &RelaxationSection::kinetic_energy_tolerance,
      .range = range::positive(), .meaning = "KE / (P_T0 A_hex Z0) that counts as converged",
      .scene = {"kinetic_energy_tolerance"}},
+    {.name = "fluid_damping", .member = &RelaxationSection::fluid_damping,
+     .range = range::closed(1.0, 1000.0),
+     .meaning = "quasi-static only: factor on the fluid's viscosity while relaxing (vanishes at rest; docs/solver.md)",
+     .scene = {"fluid_damping"}},
 }};
 
 /// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],

@@ -32,6 +32,9 @@ struct CellTermContext {
   /// Factor on every velocity-dependent force (A.4 dashpots, A.11 viscosity): 1 always, except
   /// where a caller scales them (BasicCell::set_dissipation, FireSettings::dissipation).
   double dissipation = 1.0;
+  /// Further factor on the viscosity (A.11) alone: 1 always, except while the quasi-static
+  /// solver relaxes with FireSettings::fluid_damping (BasicCell::set_fluid_damping).
+  double fluid_damping = 1.0;
 
   [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh.segment_lengths.empty(); }
 };

@@ -19,7 +19,7 @@ struct Viscosity {
   bool active;                    ///< mu > 0
 
   [[nodiscard]] static Viscosity make(const CellTermContext& c) noexcept {
-    const double mu = c.parameters.viscosity * c.dissipation;
+    const double mu = c.parameters.viscosity * c.dissipation * c.fluid_damping;
     return {c.inverse_density.data(), 2.0 * mu * c.inverse_height, mu > 0.0};
   }
   [[nodiscard]] TURGOR_ALWAYS_INLINE Vec2 acceleration(const SphPair& p) const noexcept {
