@@ -205,6 +205,11 @@ TEST_CASE("quasi-static settings are refused by name") {
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.fire.dissipation = 2.0;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.dissipation"), turgor::ParameterError);
+  for (const double bad : {0.5, 2000.0}) {
+    s = settings(turgor::RelaxationSolver::quasi_static);
+    s.fire.fluid_damping = bad;
+    CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.fluid_damping"), turgor::ParameterError);
+  }
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.max_wall_inertia = 0.5;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("max_wall_inertia"), turgor::ParameterError);
@@ -214,6 +219,43 @@ TEST_CASE("quasi-static settings are refused by name") {
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.fixed_dt = 1e-9;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fixed_dt"), turgor::ParameterError);
+}
+
+TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium does not; the scope is undone") {
+  turgor::Cell c = fresh_cell();
+  const double viscous = c.time_step_limits().viscous;
+  c.set_fluid_damping(20.0);
+  CHECK(c.time_step_limits().viscous == doctest::Approx(viscous / 20.0).epsilon(1e-12));
+  c.set_fluid_damping(1.0);
+  CHECK(c.time_step_limits().viscous == viscous);
+  CHECK_THROWS_WITH_AS(c.set_fluid_damping(0.5), doctest::Contains("fluid damping factor"), turgor::ParameterError);
+
+  // A taut dried state, where the equilibrium is unique: the same area with the viscosity x 5
+  // while relaxing as with the model's, to the yardstick of the solver tests above (the
+  // dynamics at dt and dt/2 differ by 3.7e-4 in A/A0), in fewer steps. The pressure of this
+  // nearly slack cell is set by the fluid's density, which continuity SPH carries along the path:
+  // measured on this cell, the model's viscosity gives 2.38 kPa (0.86 kPa at dt/2), x 5 gives
+  // -0.78 kPa and x 20 -7.2 kPa, for densities within 2.3e-5 (K = 60 MPa). So the factor is not
+  // free in the pressure of a slack cell; the bound below is that measured offset's, rounded up
+  // (docs/solver.md).
+  const turgor::WaterContentDrying method{};
+  turgor::Cell q1 = fresh_cell();
+  turgor::Cell q5 = fresh_cell();
+  turgor::prepare_dried_state(q1, 0.6, method);
+  turgor::prepare_dried_state(q5, 0.6, method);
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  const auto r1 = turgor::relax(q1, s);
+  s.fire.fluid_damping = 5.0;
+  const auto r5 = turgor::relax(q5, s);
+  REQUIRE(r1.converged());
+  REQUIRE(r5.converged());
+  INFO("x1: A/A0 " << area_ratio(q1) << " P " << q1.mean_pressure() << " steps " << r1.steps << "; x5: A/A0 "
+                   << area_ratio(q5) << " P " << q5.mean_pressure() << " steps " << r5.steps);
+  CHECK(std::abs(area_ratio(q5) - area_ratio(q1)) < 1e-3);
+  CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 2.5e-2 * q1.parameters().turgor);
+  CHECK(r5.steps < r1.steps);
+  CHECK(q5.fluid_damping() == 1.0);
+  CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
 }
 
 TEST_CASE("the automatic wall inertia: the wall's step brought to the fluid's, never below the model's") {

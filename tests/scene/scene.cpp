@@ -124,6 +124,7 @@ figures = false
 max_steps = 1234
 kinetic_damping = 50
 area_drift_tolerance = 3e-5
+fluid_damping = 5
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -144,6 +145,8 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(s.relaxation.max_steps == 1234);
   CHECK(s.relaxation.kinetic_damping == 50);
   CHECK(s.relaxation.area_drift_tolerance == 3e-5);
+  CHECK(s.relaxation.fluid_damping == 5.0);
+  CHECK(sc::relaxation_settings(s).fire.fluid_damping == 5.0);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -258,6 +261,9 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   CHECK(contains(fr, "[0, 1]"));
   CHECK(contains(error_of("[relaxation]\nmax_steps = 0\n"), "[1, 100000000]"));
   CHECK(contains(error_of("[relaxation]\narea_drift_tolerance = 0\n"), "(0, inf)"));
+  const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
+  CHECK(contains(fd, "'relaxation.fluid_damping'"));
+  CHECK(contains(fd, "[1, 1000]"));
   CHECK(contains(error_of("material = \"banana\"\n"), "apple, potato, carrot, grape"));
   CHECK(contains(error_of("method = \"dry\"\n"), "osmotic, fixed_mass"));
   CHECK(contains(error_of("resolution = \"ultra\"\n"), "coarse"));
