@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
                               "factor on the fluid's viscosity while the quasi-static solver relaxes "
                               "(faster wrinkled states; docs/solver.md)")
-      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+      ->check(CLI::Range(1.0, turgor::max_fluid_damping))->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
                                        "DIR/checkpoints are loaded, not recomputed");

@@ -182,8 +182,9 @@ struct FireSettings {
   /// kept the force residual near 3e-3 for 100k steps, and a heavier-walled cell found another
   /// equilibrium (docs/solver.md).
   double dissipation = 1.0;
-  /// Factor on the fluid's viscosity (A.11) alone while relaxing, in [1, 1000]. At rest the
-  /// viscosity vanishes, so the equilibrium's forces do not depend on it; it damps the fluid's
+  /// Factor on the fluid's viscosity (A.11) alone while relaxing, in [1, max_fluid_damping]. At
+  /// rest the viscosity vanishes, so the equilibrium's forces do not depend on it (the
+  /// continuity density's path memory does, a little: docs/solver.md); it damps the fluid's
   /// slow sloshing, which with the model's viscosity left the force residual of wrinkled tissue
   /// states hovering about the tolerance for 10^5 steps. It lowers the viscous stable step
   /// with it (0.125 h^2 rho0 / (mu factor)); docs/solver.md has the measured trade (fold pattern

@@ -211,7 +211,7 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_in_closed("fire.dt_start (/ stable dt)", s.fire.dt_start, s.fire.dt_min, s.fire.dt_max);
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
-    detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, 1000.0);
+    detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -244,8 +244,9 @@ namespace detail {
 /// The quasi-static solver's changes to a system while it relaxes, undone by restore() or the
 /// destructor: every wall particle's mass times `inertia` (gamma follows the mass,
 /// set_wall_mass), every velocity-dependent force times `dissipation` (set_dissipation) and
-/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping). None changes an
-/// equilibrium.
+/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping). None enters the
+/// forces at rest, but the continuity density carries the path they shape (docs/solver.md:
+/// fluid damping moved potato's A/A0 by up to 4.7e-3).
 template <class S>
 class QuasiStaticScope {
  public:

@@ -31,6 +31,10 @@
 
 namespace turgor {
 
+/// Largest factor on the fluid's viscosity while the quasi-static solver relaxes
+/// (FireSettings::fluid_damping, BasicCell::set_fluid_damping); the viscous limit follows it.
+inline constexpr double max_fluid_damping = 1000.0;
+
 struct TimeStepLimits {
   static constexpr double cfl = 0.25;
   static constexpr double spring_factor = 0.3;

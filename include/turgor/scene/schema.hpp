@@ -212,7 +212,7 @@ inline constexpr std::array<Field<RelaxationSection>, 7> relaxation_fields{{
      .range = range::positive(), .meaning = "KE / (P_T0 A_hex Z0) that counts as converged",
      .scene = {"kinetic_energy_tolerance"}},
     {.name = "fluid_damping", .member = &RelaxationSection::fluid_damping,
-     .range = range::closed(1.0, 1000.0),
+     .range = range::closed(1.0, max_fluid_damping),
      .meaning = "quasi-static only: factor on the fluid's viscosity while relaxing (vanishes at rest; docs/solver.md)",
      .scene = {"fluid_damping"}},
 }};
