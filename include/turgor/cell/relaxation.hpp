@@ -260,8 +260,7 @@ class QuasiStaticScope {
     if (inertia != 1.0)
       for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i] * inertia); });
     system_.set_dissipation(dissipation);
-    if (fluid_damping != 1.0)
-      for_each_guarded_cell(system_, [&](std::size_t, auto& c) { c.set_fluid_damping(fluid_damping); });
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) { c.set_fluid_damping(fluid_damping); });
   }
   ~QuasiStaticScope() {
     try {
