@@ -31,6 +31,7 @@ struct Options {  // the command line; the effective values are read back from t
   std::size_t max_steps = 400000;
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
   double fluid_damping = 1.0;
+  double permeability_factor = 1.0;
   bool figures = true, resume = false;
 };
 
@@ -112,6 +113,10 @@ int main(int argc, char** argv) {
                               "factor on the fluid's viscosity while the quasi-static solver relaxes "
                               "(faster wrinkled states; docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_damping))->capture_default_str();
+  auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
+                              "factor on the wall permeability while the quasi-static solver relaxes, "
+                              "0 = as fast as the step allows (faster valve-limited states; docs/solver.md)")
+      ->check(CLI::Range(0.0, turgor::max_permeability_factor))->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
                                        "DIR/checkpoints are loaded, not recomputed");
@@ -134,6 +139,7 @@ int main(int argc, char** argv) {
     if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
     if (o_fd->count()) scene.relaxation.fluid_damping = opt.fluid_damping;
+    if (o_pf->count()) scene.relaxation.permeability_factor = opt.permeability_factor;
     if (o_fig->count()) scene.output.figures = opt.figures;
     sc::validate(scene, scene_file.empty() ? std::string("the command line")
                                            : scene_file + " and the command line");

@@ -258,6 +258,62 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
 }
 
+TEST_CASE("the permeability factor: the osmosis step follows it, a valve-limited state its drive; the scope is undone") {
+  turgor::Cell c = fresh_cell();
+  const double osmosis = c.time_step_limits().osmosis;
+  c.set_permeability_factor(8.0);
+  CHECK(c.time_step_limits().osmosis == doctest::Approx(osmosis / 8.0).epsilon(1e-12));
+  c.set_permeability_factor(1.0);
+  CHECK(c.time_step_limits().osmosis == osmosis);
+  CHECK_THROWS_WITH_AS(c.set_permeability_factor(0.5), doctest::Contains("permeability factor"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(c.set_permeability_factor(2000.0), doctest::Contains("permeability factor"),
+                       turgor::ParameterError);
+  for (const double bad : {0.5, 2000.0, -1.0}) {
+    turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+    s.fire.permeability_factor = bad;
+    CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.permeability_factor"),
+                         turgor::ParameterError);
+  }
+
+  // An expelling state: the wall contracts as X/X0 = 0.8 asks, and the cell, above
+  // P_T = P_T0 x^4, can shrink only as fast as the valve lets its water out. The valve closes
+  // where its drive vanishes, P = P_T(x), whatever its rate: a faster one reaches that pressure
+  // and the same water (the fluid's density is fixed by the pressure, the wall's shape by the
+  // pressure and the water). Automatic (0): each cell's osmosis limit is brought to the
+  // smallest other limit.
+  turgor::WaterContentDrying method{};
+  method.turgor_exponent = 4.0;
+  turgor::Cell q1 = fresh_cell();
+  turgor::Cell qa = fresh_cell();
+  const double x = 0.8;
+  turgor::prepare_dried_state(q1, x, method);
+  turgor::prepare_dried_state(qa, x, method);
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  const auto r1 = turgor::relax(q1, s);
+  const turgor::TimeStepLimits t = qa.time_step_limits();
+  turgor::TimeStepLimits others = t;
+  others.osmosis = INFINITY;
+  s.fire.permeability_factor = 0.0;
+  const auto ra = turgor::relax(qa, s);
+  REQUIRE(r1.converged());
+  REQUIRE(ra.converged());
+  const double p_t0 = qa.parameters().turgor;
+  const double p_t = p_t0 * std::pow(x, 4.0);
+  INFO("x1: P " << q1.mean_pressure() << " M/M0 " << q1.total_fluid_mass() / q1.fresh().fluid_mass << " A/A0 "
+                << area_ratio(q1) << " steps " << r1.steps << "; auto x" << ra.permeability_factor << ": P "
+                << qa.mean_pressure() << " M/M0 " << qa.total_fluid_mass() / qa.fresh().fluid_mass << " A/A0 "
+                << area_ratio(qa) << " steps " << ra.steps);
+  CHECK(ra.permeability_factor == doctest::Approx(t.osmosis / others.stable()).epsilon(1e-12));
+  CHECK(ra.permeability_factor > 2.0);
+  CHECK(std::abs(qa.mean_pressure() - p_t) < 2e-3 * p_t0);
+  CHECK(std::abs(area_ratio(qa) - area_ratio(q1)) < 1e-3);
+  CHECK(qa.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-3));
+  // No step count is compared: this free cell is not limited by its valve (3,500 steps at the
+  // model's L_p, 3,950 at x 2.5); the tissue states that are, are measured in docs/solver.md.
+  CHECK(qa.permeability_factor() == 1.0);
+  CHECK(qa.state().permeability == q1.state().permeability);
+}
+
 TEST_CASE("the automatic wall inertia: the wall's step brought to the fluid's, never below the model's") {
   // wall_inertia = 0 scales the wall mass by (t_acoustic / t_wall)^2, at least 1. With the
   // preset's 60 MPa the acoustic limit (4.8 ns at 48 wall particles) is below the wall's

@@ -125,6 +125,7 @@ max_steps = 1234
 kinetic_damping = 50
 area_drift_tolerance = 3e-5
 fluid_damping = 5
+permeability_factor = 0
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -147,6 +148,8 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(s.relaxation.area_drift_tolerance == 3e-5);
   CHECK(s.relaxation.fluid_damping == 5.0);
   CHECK(sc::relaxation_settings(s).fire.fluid_damping == 5.0);
+  CHECK(s.relaxation.permeability_factor == 0.0);
+  CHECK(sc::relaxation_settings(s).fire.permeability_factor == 0.0);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -264,6 +267,11 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
   CHECK(contains(fd, "'relaxation.fluid_damping'"));
   CHECK(contains(fd, "[1, 1000]"));
+  for (const char* bad : {"0.5", "2000", "-1"}) {
+    const std::string pf = error_of(std::string("[relaxation]\npermeability_factor = ") + bad + "\n");
+    CHECK(contains(pf, "'relaxation.permeability_factor'"));
+    CHECK(contains(pf, "1000"));
+  }
   CHECK(contains(error_of("material = \"banana\"\n"), "apple, potato, carrot, grape"));
   CHECK(contains(error_of("method = \"dry\"\n"), "osmotic, fixed_mass"));
   CHECK(contains(error_of("resolution = \"ultra\"\n"), "coarse"));

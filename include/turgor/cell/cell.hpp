@@ -200,6 +200,18 @@ class BasicCell {
   }
   [[nodiscard]] double fluid_damping() const noexcept { return fluid_damping_; }
 
+  /// Multiplies the wall permeability L_p of A.18 (the state's, both directions and the valve)
+  /// by `factor` in [1, max_permeability_factor], and its stable-step limit with it. The mass
+  /// transfer stops where its drive does, so no equilibrium depends on the rate, only on the
+  /// path to it (the valve lets out what it lets out on the way); the quasi-static solver
+  /// raises it while it relaxes (FireSettings::permeability_factor) and puts it back at the
+  /// end. Not part of a checkpoint: save at 1.
+  void set_permeability_factor(double factor) {
+    detail::require_in_closed("permeability factor", factor, 1.0, max_permeability_factor);
+    permeability_factor_ = factor;
+  }
+  [[nodiscard]] double permeability_factor() const noexcept { return permeability_factor_; }
+
   /// Records the current (relaxed fresh) state as the reference of every later state.
   void set_fresh_reference() {
     const std::size_t nw = wall_.size();
@@ -373,7 +385,7 @@ class BasicCell {
                            fluid_,         length_scale_,   damping_,        h_,
                            height_,        1.0 / height_,   perimeter,       std::abs(signed_area),
                            signed_area < 0.0 ? -1.0 : 1.0,  pressure_term_, inverse_density_,
-                           dissipation_,   fluid_damping_};
+                           dissipation_,   fluid_damping_,  permeability_factor_};
   }
 
   /// Throws InstabilityError naming the step and the first non-finite particle quantity.
@@ -399,6 +411,7 @@ class BasicCell {
   double damping_ = 0.0;
   double dissipation_ = 1.0;
   double fluid_damping_ = 1.0;
+  double permeability_factor_ = 1.0;
   double initial_diameter_ = 0.0;
   double height_ = 0.0;
   double previous_height_ = 0.0;

@@ -127,7 +127,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
       const double area = std::abs(polygon_area());
       const double surface = cylinder_surface_area(wall_perimeter(), height_, area);
       const double rho = std::max(rho_max, eos_.reference_density());
-      const double lambda = surface * state_.permeability * rho * rho * c * c /
+      const double lambda = surface * state_.permeability * permeability_factor_ * rho * rho * c * c /
                             (static_cast<double>(fluid_.size()) * m_f_min);
       if (lambda > 0.0) t.osmosis = 1.0 / lambda;
     }

@@ -190,6 +190,16 @@ struct FireSettings {
   /// with it (0.125 h^2 rho0 / (mu factor)); docs/solver.md has the measured trade (fold pattern
   /// included). 1, the model's viscosity, is the default.
   double fluid_damping = 1.0;
+  /// Factor on the wall permeability L_p of A.18 while relaxing, in [1, max_permeability_factor],
+  /// or 0 for automatic: each cell's factor then makes its osmosis step limit equal to the
+  /// system's smallest other limit at the start, so the mass transfer runs as fast as the
+  /// explicit step allows without shortening it. The transfer stops where its drive does
+  /// (P + Pi = 0, or the valve closed), so the equilibrium's forces do not depend on the rate.
+  /// The path does: a faster valve lets out more in a state's first transient, which the
+  /// valve's kinetic-energy gate (terms/osmosis.hpp) only limits. Raised, it shortens the
+  /// states whose wall must creep through the valve (a cell that expels water contracts only
+  /// as fast as A.18 lets it out: docs/solver.md). 1, the model's L_p, is the default.
+  double permeability_factor = 1.0;
 };
 
 namespace detail {

@@ -61,6 +61,7 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stop_token>
@@ -173,6 +174,7 @@ struct RelaxationReport {
   std::size_t fire_resets = 0;   ///< quasi-static: FIRE's velocity resets (P <= 0)
   std::size_t move_capped = 0;   ///< quasi-static: steps shortened by FIRE's move cap
   double wall_inertia = 1.0;     ///< quasi-static: the wall-inertia factor used
+  double permeability_factor = 1.0;  ///< quasi-static: the largest factor on L_p used (FireSettings)
   EquilibriumResiduals residuals{};  ///< at the last check (computed at every check)
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
@@ -212,6 +214,14 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
     detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
+    if (!(s.fire.permeability_factor == 0.0 ||
+          (s.fire.permeability_factor >= 1.0 && s.fire.permeability_factor <= max_permeability_factor)))
+      throw ParameterError("fire.permeability_factor (0 = auto)", s.fire.permeability_factor,
+                           [] {
+                             std::ostringstream o;
+                             o << "0 or [1, " << max_permeability_factor << "]";
+                             return o.str();
+                           }());
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -250,17 +260,40 @@ namespace detail {
 template <class S>
 class QuasiStaticScope {
  public:
-  QuasiStaticScope(S& system, double inertia, double dissipation, double fluid_damping = 1.0) : system_(system) {
+  QuasiStaticScope(S& system, double inertia, double dissipation, double fluid_damping = 1.0,
+                   double permeability_factor = 1.0)
+      : system_(system) {
     previous_dissipation_ = system_.dissipation();
     for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
       masses_.push_back(c.wall().mass);
       fluid_damping_.push_back(c.fluid_damping());
+      permeability_factor_.push_back(c.permeability_factor());
     });
     active_ = true;
     if (inertia != 1.0)
       for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i] * inertia); });
     system_.set_dissipation(dissipation);
-    for_each_guarded_cell(system_, [&](std::size_t, auto& c) { c.set_fluid_damping(fluid_damping); });
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
+      c.set_fluid_damping(fluid_damping);
+      c.set_permeability_factor(permeability_factor > 0.0 ? permeability_factor : 1.0);
+    });
+    if (permeability_factor == 0.0) {  // automatic (FireSettings::permeability_factor)
+      const TimeStepLimits t = system_.time_step_limits();
+      TimeStepLimits others = t;
+      others.osmosis = std::numeric_limits<double>::infinity();
+      const double target = others.stable();
+      for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
+        const double own = c.time_step_limits().osmosis;
+        const double f = std::isfinite(own) && std::isfinite(target) ? own / target : 1.0;
+        c.set_permeability_factor(std::clamp(f, 1.0, max_permeability_factor));
+      });
+    }
+  }
+  /// The largest permeability factor the scope set on a cell (1 after restore()).
+  [[nodiscard]] double max_permeability_factor_in_use() const {
+    double f = 1.0;
+    for_each_guarded_cell(system_, [&](std::size_t, const auto& c) { f = std::max(f, c.permeability_factor()); });
+    return f;
   }
   ~QuasiStaticScope() {
     try {
@@ -276,6 +309,7 @@ class QuasiStaticScope {
     for_each_guarded_cell(system_, [&](std::size_t i, auto& c) {
       c.set_wall_mass(masses_[i]);
       c.set_fluid_damping(fluid_damping_[i]);
+      c.set_permeability_factor(permeability_factor_[i]);
     });
     active_ = false;
   }
@@ -284,6 +318,7 @@ class QuasiStaticScope {
   S& system_;
   std::vector<double> masses_;
   std::vector<double> fluid_damping_;
+  std::vector<double> permeability_factor_;
   double previous_dissipation_ = 1.0;
   bool active_ = false;
 };
@@ -330,7 +365,8 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
-    scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping);
+    scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping, s.fire.permeability_factor);
+    r.permeability_factor = scope->max_permeability_factor_in_use();
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
     cell.compute_rates();  // the accelerations with the scope's masses and dissipation
   }

@@ -35,6 +35,11 @@ namespace turgor {
 /// (FireSettings::fluid_damping, BasicCell::set_fluid_damping); the viscous limit follows it.
 inline constexpr double max_fluid_damping = 1000.0;
 
+/// Largest factor on the wall permeability L_p (A.18) while the quasi-static solver relaxes
+/// (FireSettings::permeability_factor, BasicCell::set_permeability_factor); the osmosis limit
+/// follows it.
+inline constexpr double max_permeability_factor = 1000.0;
+
 struct TimeStepLimits {
   static constexpr double cfl = 0.25;
   static constexpr double spring_factor = 0.3;

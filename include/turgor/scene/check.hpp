@@ -66,6 +66,9 @@ namespace detail {
   if (s.relaxation.solver == RelaxationSolver::quasi_static && !(s.relaxation.force_tolerance > 0.0))
     bad("relaxation.force_tolerance", format_double(s.relaxation.force_tolerance),
         "valid range with solver = \"quasi_static\": (0, inf); the area-drift criterion (0) is the dynamic solver's only");
+  if (s.relaxation.permeability_factor > 0.0 && s.relaxation.permeability_factor < 1.0)
+    bad("relaxation.permeability_factor", format_double(s.relaxation.permeability_factor),
+        "valid range: 0 (automatic) or [1, " + format_double(max_permeability_factor) + "]");
   const LayoutSection& l = s.layout;
   if (l.rows < 1 || l.rows > 1000) bad("layout.rows", std::to_string(l.rows), "valid range: [1, 1000]");
   if (l.columns < 1 || l.columns > 1000)
@@ -115,6 +118,7 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
   r.area_drift_tolerance = s.relaxation.area_drift_tolerance;
   r.kinetic_energy_tolerance = s.relaxation.kinetic_energy_tolerance;
   r.fire.fluid_damping = s.relaxation.fluid_damping;
+  r.fire.permeability_factor = s.relaxation.permeability_factor;
   if (r.force_tolerance > 0.0) r.check_interval = quasi_static_settings().check_interval;
   return r;
 }

@@ -129,6 +129,9 @@ struct RelaxationSection {
   double kinetic_energy_tolerance = RelaxationSettings{}.kinetic_energy_tolerance;
   /// Factor on the fluid's viscosity while the quasi-static solver relaxes (FireSettings::fluid_damping).
   double fluid_damping = quasi_static_settings().fire.fluid_damping;
+  /// Factor on the wall permeability while the quasi-static solver relaxes, 0 = automatic
+  /// (FireSettings::permeability_factor).
+  double permeability_factor = quasi_static_settings().fire.permeability_factor;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
 };
 
@@ -188,7 +191,7 @@ inline constexpr std::array<Field<Scene>, 2> scene_fields{{
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
-inline constexpr std::array<Field<RelaxationSection>, 7> relaxation_fields{{
+inline constexpr std::array<Field<RelaxationSection>, 8> relaxation_fields{{
     {.name = "max_steps", .member = &RelaxationSection::max_steps,
      .range = range::closed(1, 100000000), .meaning = "step cap per state",
      .scene = {"max_steps"}},
@@ -215,6 +218,11 @@ inline constexpr std::array<Field<RelaxationSection>, 7> relaxation_fields{{
      .range = range::closed(1.0, max_fluid_damping),
      .meaning = "quasi-static only: factor on the fluid's viscosity while relaxing (vanishes at rest; docs/solver.md)",
      .scene = {"fluid_damping"}},
+    {.name = "permeability_factor", .member = &RelaxationSection::permeability_factor,
+     .range = range::closed(0.0, max_permeability_factor),
+     .meaning = "quasi-static only: factor on the wall permeability L_p while relaxing, 0 = as fast as "
+                "the step allows, else at least 1 (the transfer stops at equilibrium; docs/solver.md)",
+     .scene = {"permeability_factor"}},
 }};
 
 /// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],

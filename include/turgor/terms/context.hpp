@@ -35,6 +35,9 @@ struct CellTermContext {
   /// Further factor on the viscosity (A.11) alone: 1 always, except while the quasi-static
   /// solver relaxes with FireSettings::fluid_damping (BasicCell::set_fluid_damping).
   double fluid_damping = 1.0;
+  /// Factor on the state's wall permeability (A.18): 1 always, except while the quasi-static
+  /// solver relaxes with FireSettings::permeability_factor (BasicCell::set_permeability_factor).
+  double permeability_factor = 1.0;
 
   [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh.segment_lengths.empty(); }
 };

@@ -76,7 +76,7 @@ struct Osmosis {
       density /= static_cast<double>(nf);
     }
     const double gate = valve ? 1.0 / (1.0 + ke / (1e-5 * c.parameters.turgor * c.area * c.height)) : 1.0;
-    return {OsmoticMassTransfer(c.state.permeability), f.density.data(), f.pressure.data(),
+    return {OsmoticMassTransfer(c.state.permeability * c.permeability_factor), f.density.data(), f.pressure.data(),
             cylinder_surface_area(c.perimeter, c.height, c.area), c.state.osmotic_potential,
             c.parameters.ambient_pressure, mean, static_cast<int>(nf), per_particle, valve, gate, f.mass.data(), density, total_mass};
   }
