@@ -30,8 +30,8 @@ struct Options {  // the command line; the effective values are read back from t
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
   std::size_t max_steps = 400000;
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
-  double fluid_damping = 1.0;
-  double permeability_factor = 1.0;
+  double fluid_damping = turgor::quasi_static_settings().fire.fluid_damping;
+  double permeability_factor = turgor::quasi_static_settings().fire.permeability_factor;
   bool figures = true, resume = false;
 };
 
@@ -110,12 +110,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))->capture_default_str();
   o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
   auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
-                              "factor on the fluid's viscosity while the quasi-static solver relaxes "
-                              "(faster wrinkled states; docs/solver.md)")
+                              "factor on the fluid's viscosity while the quasi-static solver relaxes a dried "
+                              "state (faster wrinkled states; 1 = the model's; docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_damping))->capture_default_str();
   auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
-                              "factor on the wall permeability while the quasi-static solver relaxes, "
-                              "0 = as fast as the step allows (faster valve-limited states; docs/solver.md)")
+                              "factor on the wall permeability while the quasi-static solver relaxes a dried "
+                              "state, 0 = as fast as the step allows (faster valve-limited states; 1 = the "
+                              "model's; docs/solver.md)")
       ->check(CLI::Range(0.0, turgor::max_permeability_factor))->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "

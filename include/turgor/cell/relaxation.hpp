@@ -336,20 +336,33 @@ class QuasiStaticScope {
 
 /// The programs' settings (docs/solver.md): the quasi-static solver with the residual
 /// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
-/// pass over the particles).
+/// pass over the particles); in the dried states the fluid's viscosity x 20 and the automatic
+/// permeability factor while relaxing (FireSettings::fluid_damping, permeability_factor; the
+/// fresh inflation keeps the model's, fresh_inflation_settings). On the study at 96 wall
+/// particles the dried states took about 2.7x fewer steps with them (docs/solver.md).
 [[nodiscard]] inline RelaxationSettings quasi_static_settings() {
   RelaxationSettings s;
   s.solver = RelaxationSolver::quasi_static;
   s.force_tolerance = 1e-3;
   s.pressure_tolerance = 1e-3;
   s.check_interval = 50;
+  s.fire.fluid_damping = 20.0;
+  s.fire.permeability_factor = 0.0;
   return s;
 }
 
 /// `s` for a fresh inflation: the quasi-static solver's wall inertia chosen to match the fluid's
-/// step (wall_inertia = 0), which the dried states do without (RelaxationSettings::wall_inertia).
+/// step (wall_inertia = 0), which the dried states do without (RelaxationSettings::wall_inertia),
+/// and the model's viscosity and L_p (fluid_damping = permeability_factor = 1). The fresh
+/// inflation's per-particle osmosis leaves a mass distribution that depends on its path, and
+/// with it the pressure the fluid carries to the wall: one free apple cell at 96 wall
+/// particles inflated to 0.5 % less area with the viscosity x 5 and 0.9 % less with x 20, at the
+/// same mean pressure, where the model's lies 0.7 % below the analytic round cell; in the
+/// tissue at 96 the automatic permeability factor took 0.9 % more off (docs/solver.md).
 [[nodiscard]] inline RelaxationSettings fresh_inflation_settings(RelaxationSettings s) {
   s.wall_inertia = 0.0;
+  s.fire.fluid_damping = 1.0;
+  s.fire.permeability_factor = 1.0;
   return s;
 }
 

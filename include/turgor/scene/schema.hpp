@@ -216,12 +216,12 @@ inline constexpr std::array<Field<RelaxationSection>, 8> relaxation_fields{{
      .scene = {"kinetic_energy_tolerance"}},
     {.name = "fluid_damping", .member = &RelaxationSection::fluid_damping,
      .range = range::closed(1.0, max_fluid_damping),
-     .meaning = "quasi-static only: factor on the fluid's viscosity while relaxing (vanishes at rest; docs/solver.md)",
+     .meaning = "quasi-static dried states only: factor on the fluid's viscosity while relaxing (vanishes at rest; 1 = the model's; docs/solver.md)",
      .scene = {"fluid_damping"}},
     {.name = "permeability_factor", .member = &RelaxationSection::permeability_factor,
      .range = range::closed(0.0, max_permeability_factor),
-     .meaning = "quasi-static only: factor on the wall permeability L_p while relaxing, 0 = as fast as "
-                "the step allows, else at least 1 (the transfer stops at equilibrium; docs/solver.md)",
+     .meaning = "quasi-static dried states only: factor on the wall permeability L_p while relaxing, 0 = "
+                "as fast as the step allows, else at least 1 (1 = the model's; docs/solver.md)",
      .scene = {"permeability_factor"}},
 }};
 
