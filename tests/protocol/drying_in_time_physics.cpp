@@ -101,12 +101,13 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   // programs' fluid damping (1.0215 with the model's viscosity at K = 60 MPa; at K = 6 MPa
   // 1.0302, 1.020 at the default tolerances, 1.0315 at 1e-7; the oracle's own secant over this
   // range is 0.4 % below its tangent). The issue's 1 % is not met, and docs/transport.md §3
-  // takes the 3 % apart: the fluid gives 8 % more water per wall volume than the wall encloses (its gap to the wall
-  // narrows as the pressure rises), and the fluid's pressure follows the wall 3.5 % faster than
-  // Young-Laplace on the wall line, which makes the cell stiffer. The bound is the measured
-  // error with room for the tolerance's 1 %. It fails for a missing term (without A.8's spring
-  // the capacity is 12 times larger) and for a change of either effect by a few percent, a fix
-  // included: without the pressure offset the ratio would be about 1.07 (the gap's 8 % left).
+  // takes the 3 % apart: the fluid gives 8 % more water per wall volume than the wall encloses
+  // (its gap to the wall narrows as the pressure rises), and the fluid's pressure follows the
+  // wall 3.5 % faster than Young-Laplace on the wall line, which makes the cell stiffer. The
+  // bound is the measured error with room for the tolerance's 1 %. It fails for a missing term
+  // (without A.8's spring the capacity is 12 times larger) and for a change of either effect by
+  // a few percent, a fix included: without the pressure offset the ratio would be about 1.07
+  // (the gap's 8 % left).
   CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.05));
   // (3) It tends to the equilibrium with the air: after 8 oracle tau (7.8 of its own, where
   // the exponential leaves 0.04 %) psi is within 1 % of psi_air.
