@@ -346,6 +346,8 @@ TEST_CASE("a step cap under the residual criterion names the residuals that fail
   // the wall's, 8.0 ns, and a heavier wall would gain nothing.)
   s.wall_inertia = 4.0;
   s.max_steps = 200;
+  s.fire.fluid_damping = 20.0;       // the programs' factors, undone with the rest
+  s.fire.permeability_factor = 0.0;
   const auto r = turgor::relax(c, s);
   CHECK(r.status == turgor::RelaxationStatus::step_cap);
   CHECK(r.wall_inertia == 4.0);
@@ -355,5 +357,8 @@ TEST_CASE("a step cap under the residual criterion names the residuals that fail
   CHECK(msg.find("area drift") == std::string::npos);
   CHECK(c.wall().mass == mass0);
   CHECK(c.dissipation() == 1.0);
+  CHECK(c.fluid_damping() == 1.0);
+  CHECK(c.permeability_factor() == 1.0);
+  CHECK(r.permeability_factor > 1.0);
   CHECK(c.kinetic_energy() == 0.0);
 }

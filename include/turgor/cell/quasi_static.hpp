@@ -192,8 +192,9 @@ struct FireSettings {
   double fluid_damping = 1.0;
   /// Factor on the wall permeability L_p of A.18 while relaxing, in [1, max_permeability_factor],
   /// or 0 for automatic: each cell's factor then makes its osmosis step limit equal to the
-  /// system's smallest other limit at the start, so the mass transfer runs as fast as the
-  /// explicit step allows without shortening it. The transfer stops where its drive does
+  /// system's smallest other limit at the start of the relaxation (it is not recomputed: as a
+  /// valve lets water out the lightest particle's mass falls, and the osmosis limit may then
+  /// bind). The transfer stops where its drive does
   /// (P + Pi = 0, or the valve closed), so the equilibrium's forces do not depend on the rate.
   /// The path does: a faster valve lets out more in a state's first transient, which the
   /// valve's kinetic-energy gate (terms/osmosis.hpp) only limits. Raised, it shortens the

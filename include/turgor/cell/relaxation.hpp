@@ -284,8 +284,8 @@ class QuasiStaticScope {
       const double target = others.stable();
       for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
         const double own = c.time_step_limits().osmosis;
-        const double f = std::isfinite(own) && std::isfinite(target) ? own / target : 1.0;
-        c.set_permeability_factor(std::clamp(f, 1.0, max_permeability_factor));
+        const double f = own / target;
+        c.set_permeability_factor(std::isfinite(f) ? std::clamp(f, 1.0, max_permeability_factor) : 1.0);
       });
     }
   }
