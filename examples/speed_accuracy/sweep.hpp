@@ -138,10 +138,7 @@ turgor::materials::Material material_for(const Config& c) {
 
 turgor::RelaxationSettings settings_for(const Config& c, std::size_t max_steps) {
   // The programs' relaxation (scene::relaxation_settings): the residual criterion for both
-  // solvers, every tolerance scaled together; but FIRE as FireSettings{} has it, with the
-  // model's viscosity and L_p in the dried states, as the sweep's tables were measured before
-  // the programs' dried states took fluid_damping = 20 and the automatic permeability factor
-  // (docs/speed_accuracy.md).
+  // solvers, every tolerance scaled together.
   turgor::RelaxationSettings s;
   s.solver = c.relaxation;
   s.max_steps = max_steps;

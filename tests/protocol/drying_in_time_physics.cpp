@@ -51,8 +51,8 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   const double psi_air = -40e3;  // RH 0.99971: the cell stays turgid, every difference is small
   c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
   // The split is first order in the water step: at 48 wall particles and 5e-4 the error of (1)
-  // below reached 0.53 % of the change, at 2.5e-4 0.27 %; at 96 and 2.5e-4, 0.63 % with the
-  // model's viscosity and 9.4e-5 with the programs' fluid damping (version 0.6).
+  // below reached 0.53 % of the change, at 2.5e-4 0.27 %; at 96 and 2.5e-4, 0.63 % (9.4e-5 with
+  // fire.fluid_damping = 20, docs/transport.md §3).
   c.max_water_step = 2.5e-4;
   turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
 
@@ -97,10 +97,10 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
     CHECK(err <= 0.01);
   }
   // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp): the
-  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0285 with the
-  // programs' fluid damping (1.0215 with the model's viscosity at K = 60 MPa; at K = 6 MPa
-  // 1.0302, 1.020 at the default tolerances, 1.0315 at 1e-7; the oracle's own secant over this
-  // range is 0.4 % below its tangent). The issue's 1 % is not met, and docs/transport.md §3
+  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0215 at
+  // K = 60 MPa (1.0285 with fire.fluid_damping = 20; at K = 6 MPa 1.0302, 1.020 at the default
+  // tolerances, 1.0315 at 1e-7; the oracle's own secant over this range is 0.4 % below its
+  // tangent). The issue's 1 % is not met, and docs/transport.md §3
   // takes the 3 % apart: the fluid gives 8 % more water per wall volume than the wall encloses
   // (its gap to the wall narrows as the pressure rises), and the fluid's pressure follows the
   // wall 3.5 % faster than Young-Laplace on the wall line, which makes the cell stiffer. The

@@ -336,18 +336,15 @@ class QuasiStaticScope {
 
 /// The programs' settings (docs/solver.md): the quasi-static solver with the residual
 /// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
-/// pass over the particles); in the dried states the fluid's viscosity x 20 and the automatic
-/// permeability factor while relaxing (FireSettings::fluid_damping, permeability_factor; the
-/// fresh inflation keeps the model's, fresh_inflation_settings). On the study at 96 wall
-/// particles the dried states took about 2.7x fewer steps with them (docs/solver.md).
+/// pass over the particles). FIRE as FireSettings{} has it: the fluid damping and the
+/// permeability factor, which took the study's dried states at 96 wall particles in 2.5x
+/// fewer steps together, stay options (docs/solver.md, "Why the two factors stay options").
 [[nodiscard]] inline RelaxationSettings quasi_static_settings() {
   RelaxationSettings s;
   s.solver = RelaxationSolver::quasi_static;
   s.force_tolerance = 1e-3;
   s.pressure_tolerance = 1e-3;
   s.check_interval = 50;
-  s.fire.fluid_damping = 20.0;
-  s.fire.permeability_factor = 0.0;
   return s;
 }
 
