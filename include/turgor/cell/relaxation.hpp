@@ -214,8 +214,7 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
     detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
-    if (!(s.fire.permeability_factor == 0.0 ||
-          (s.fire.permeability_factor >= 1.0 && s.fire.permeability_factor <= max_permeability_factor)))
+    if (!is_valid_permeability_factor(s.fire.permeability_factor))
       throw ParameterError("fire.permeability_factor (0 = auto)", s.fire.permeability_factor,
                            [] {
                              std::ostringstream o;

@@ -40,6 +40,12 @@ inline constexpr double max_fluid_damping = 1000.0;
 /// follows it.
 inline constexpr double max_permeability_factor = 1000.0;
 
+/// Whether `f` is a valid FireSettings::permeability_factor: 0 (automatic) or [1,
+/// max_permeability_factor]. One rule for the settings and the scene.
+[[nodiscard]] constexpr bool is_valid_permeability_factor(double f) noexcept {
+  return f == 0.0 || (f >= 1.0 && f <= max_permeability_factor);
+}
+
 struct TimeStepLimits {
   static constexpr double cfl = 0.25;
   static constexpr double spring_factor = 0.3;

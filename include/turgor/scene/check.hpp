@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "turgor/cell/drying.hpp"
+#include "turgor/cell/time_step.hpp"
 #include "turgor/core/error.hpp"
 #include "turgor/materials/materials.hpp"
 #include "turgor/scene/format.hpp"
@@ -66,7 +67,7 @@ namespace detail {
   if (s.relaxation.solver == RelaxationSolver::quasi_static && !(s.relaxation.force_tolerance > 0.0))
     bad("relaxation.force_tolerance", format_double(s.relaxation.force_tolerance),
         "valid range with solver = \"quasi_static\": (0, inf); the area-drift criterion (0) is the dynamic solver's only");
-  if (s.relaxation.permeability_factor > 0.0 && s.relaxation.permeability_factor < 1.0)
+  if (!is_valid_permeability_factor(s.relaxation.permeability_factor))
     bad("relaxation.permeability_factor", format_double(s.relaxation.permeability_factor),
         "valid range: 0 (automatic) or [1, " + format_double(max_permeability_factor) + "]");
   const LayoutSection& l = s.layout;
