@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -117,7 +118,22 @@ int main(int argc, char** argv) {
                               "factor on the wall permeability while the quasi-static solver relaxes a dried "
                               "state, 0 = as fast as the step allows (faster valve-limited states; 1 = the "
                               "model's; docs/solver.md)")
-      ->check(CLI::Range(0.0, turgor::max_permeability_factor))->capture_default_str();
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            double f = 0.0;
+            try {
+              std::size_t used = 0;
+              f = std::stod(v, &used);
+              if (used != v.size()) throw std::invalid_argument(v);
+            } catch (const std::exception&) {
+              return "permeability factor: '" + v + "' is not a number";
+            }
+            if (turgor::is_valid_permeability_factor(f)) return {};
+            return "permeability factor " + v + " not in 0 (automatic) or [1, " +
+                   std::to_string(static_cast<int>(turgor::max_permeability_factor)) + "]";
+          },
+          "0 or [1, 1000]"))
+      ->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
                                        "DIR/checkpoints are loaded, not recomputed");

@@ -271,6 +271,7 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
     const std::string pf = error_of(std::string("[relaxation]\npermeability_factor = ") + bad + "\n");
     CHECK(contains(pf, "'relaxation.permeability_factor'"));
     CHECK(contains(pf, "1000"));
+    CHECK(contains(pf, "0 (automatic)"));  // the same rule for 0.5 and for 2000
   }
   CHECK(contains(error_of("material = \"banana\"\n"), "apple, potato, carrot, grape"));
   CHECK(contains(error_of("method = \"dry\"\n"), "osmotic, fixed_mass"));

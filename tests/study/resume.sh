@@ -124,4 +124,17 @@ set -e
 grep -q "turgor 0.1" "$work/old.log" && grep -qE "this is turgor [0-9]+\.[0-9]+\.[0-9]+" "$work/old.log" ||
   fail "the refusal of an old checkpoint does not name both versions: $(cat "$work/old.log")"
 cmp "$work/study.before" "$work/cut/study.csv" || fail "a refused old checkpoint changed study.csv"
+# A relaxation factor outside its rule is refused by the option parser, naming the rule, with
+# nothing written: 0.5 lies inside [0, 1000] but not in "0 or [1, 1000]".
+for bad in 0.5 2000 x; do
+  set +e
+  "$exe" "${args[@]}" --permeability-factor "$bad" --out "$work/pf" 2> "$work/pf.log"
+  rc=$?
+  set -e
+  [ "$rc" -ne 0 ] || fail "--permeability-factor $bad was accepted"
+  grep -q "permeability" "$work/pf.log" || fail "--permeability-factor $bad: refusal does not name it: $(cat "$work/pf.log")"
+  [ ! -e "$work/pf" ] || fail "--permeability-factor $bad left $work/pf behind"
+  [ "$bad" = x ] || grep -q "0 (automatic) or \[1, 1000\]" "$work/pf.log" ||
+    fail "--permeability-factor $bad: refusal does not state the rule: $(cat "$work/pf.log")"
+done
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"
