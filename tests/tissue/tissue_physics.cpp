@@ -68,3 +68,51 @@ TEST_CASE("7-cell tissue dried to X/X0 = 0.3: the centre cell keeps more area wh
   MESSAGE("centre cell A/A0 at X/X0 = 0.3: uniform " << uniform << ", case hardened " << hardened);
   CHECK(hardened > uniform + 0.02);
 }
+
+TEST_CASE("a valve-limited tissue state: the automatic permeability factor reaches the model's equilibrium") {
+  // Three coarse cells dried to X/X0 = 0.8 with P_T = P_T0 x^4: every wall contracts and every
+  // cell, above its P_T(x), can shrink only as fast as its valve lets water out. The valve
+  // closes at P = P_T(x) whatever its rate, so the automatic factor (0: each cell's osmosis
+  // limit raised to the tissue's smallest other limit) must end where the model's L_p ends.
+  const turgor::CellParameters p = turgor::materials::apple(36);
+  const turgor::TissueParameters tp{};
+  turgor::Tissue fresh(p, layout_of({{0, 0}, {0, 1}, {1, 0}}, p, tp), tp);
+  REQUIRE(turgor::relax(fresh, turgor::fresh_inflation_settings(turgor::quasi_static_settings())).converged());
+  fresh.set_fresh_reference();
+  turgor::WaterContentDrying method{};
+  method.turgor_exponent = 4.0;
+  const double x = 0.8;
+  const auto dried = [&](double factor, turgor::RelaxationReport& rep) {
+    turgor::Tissue t = fresh;
+    t.prepare_dried_state(x, turgor::CaseHardeningProfile{{1.0}}, method);
+    turgor::RelaxationSettings s = turgor::quasi_static_settings();
+    s.force_tolerance = s.pressure_tolerance = 1e-4;  // the comparison, not the tolerance
+    s.fire.permeability_factor = factor;
+    rep = turgor::relax(t, s);
+    return t;
+  };
+  turgor::RelaxationReport r1{}, ra{};
+  const turgor::Tissue t1 = dried(1.0, r1);
+  const turgor::Tissue ta = dried(0.0, ra);
+  REQUIRE(r1.converged());
+  REQUIRE(ra.converged());
+  MESSAGE("3-cell X/X0 = 0.8 (P_T0 x^4): model's L_p " << r1.steps << " steps, automatic x"
+                                                        << ra.permeability_factor << " " << ra.steps << " steps");
+  // At 36 wall particles the osmosis limit is 1.9x below the tissue's others (at 96, 5-12x:
+  // docs/solver.md); the factor must have acted for the comparison to mean anything.
+  CHECK(ra.permeability_factor > 1.5);
+  const double p_t = p.turgor * std::pow(x, 4.0);
+  for (std::size_t c = 0; c < ta.size(); ++c) {
+    const auto& a = ta.cell(c);
+    const auto& b = t1.cell(c);
+    INFO("cell " << c << ": P " << a.mean_pressure() << " / " << b.mean_pressure() << " Pa (P_T " << p_t
+                 << "), M " << a.total_fluid_mass() << " / " << b.total_fluid_mass() << ", A "
+                 << std::abs(a.polygon_area()) << " / " << std::abs(b.polygon_area()));
+    CHECK(std::abs(a.mean_pressure() - p_t) < 2e-3 * p.turgor);  // the valve closed at P_T(x)
+    CHECK(std::abs(a.mean_pressure() - b.mean_pressure()) < 2e-3 * p.turgor);
+    CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(1e-3));
+    CHECK(std::abs(a.polygon_area()) == turgor::test::approx(std::abs(b.polygon_area())).epsilon(1e-3));
+    CHECK(a.permeability_factor() == 1.0);  // the scope put the model's L_p back
+    CHECK(a.state().permeability == b.state().permeability);
+  }
+}
