@@ -87,7 +87,8 @@ constexpr std::string_view outro = R"(
   `--method`, `--out`, `--wall-particles`, `--area-tolerance`, `--ke-tolerance`,
   `--wall-inertia-scale`, `--contraction-ratio` and `--max-steps`.
 - **`case_hardening_study`** reads `--scene FILE` too; the options given override it (see
-  its `--help`). **`extremes`** takes from `--scene FILE` the material its cases start from.
+  its `--help`). Before the file it sets one default of its own, `kinetic_damping = 10`
+  (the dynamic solver's lever in the dried states); its `--print-scene` shows it. **`extremes`** takes from `--scene FILE` the material its cases start from.
 
 ## Fuzzing
 
