@@ -120,19 +120,19 @@ int main(int argc, char** argv) {
                               "model's; docs/solver.md)")
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {
+            const std::string rule(turgor::permeability_factor_rule);
             double f = 0.0;
             try {
               std::size_t used = 0;
               f = std::stod(v, &used);
               if (used != v.size()) throw std::invalid_argument(v);
-            } catch (const std::exception&) {
-              return "permeability factor: '" + v + "' is not a number";
+            } catch (const std::exception&) {  // not a number, or beyond double's range
+              return "permeability factor '" + v + "' is not in " + rule;
             }
-            if (turgor::is_valid_permeability_factor(f)) return {};
-            return "permeability factor " + v + " not in 0 (automatic) or [1, " +
-                   std::to_string(static_cast<int>(turgor::max_permeability_factor)) + "]";
+            if (!turgor::is_valid_permeability_factor(f)) return "permeability factor " + v + " is not in " + rule;
+            return {};
           },
-          "0 or [1, 1000]"))
+          std::string(turgor::permeability_factor_rule)))
       ->capture_default_str();
   auto* o_fig = app.add_flag("!--no-figures", opt.figures, "skip the matplotlib figures");
   app.add_flag("--resume", opt.resume, "continue a stopped run: states with a checkpoint in "
@@ -156,7 +156,8 @@ int main(int argc, char** argv) {
     if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
     if (o_fd->count()) scene.relaxation.fluid_damping = opt.fluid_damping;
-    if (o_pf->count()) scene.relaxation.permeability_factor = opt.permeability_factor;
+    if (o_pf->count())  // -0 is 0, with one spelling in the scene and the resume fingerprint
+      scene.relaxation.permeability_factor = opt.permeability_factor == 0.0 ? 0.0 : opt.permeability_factor;
     if (o_fig->count()) scene.output.figures = opt.figures;
     sc::validate(scene, scene_file.empty() ? std::string("the command line")
                                            : scene_file + " and the command line");

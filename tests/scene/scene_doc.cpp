@@ -87,8 +87,10 @@ constexpr std::string_view outro = R"(
   `--method`, `--out`, `--wall-particles`, `--area-tolerance`, `--ke-tolerance`,
   `--wall-inertia-scale`, `--contraction-ratio` and `--max-steps`.
 - **`case_hardening_study`** reads `--scene FILE` too; the options given override it (see
-  its `--help`). Before the file it sets one default of its own, `kinetic_damping = 10`
-  (the dynamic solver's lever in the dried states); its `--print-scene` shows it. **`extremes`** takes from `--scene FILE` the material its cases start from.
+  its `--help`). Before the file it sets two defaults of its
+  own, `[output] directory = "study"` and `kinetic_damping = 10` (the dynamic solver's lever
+  in the dried states); its `--print-scene` shows them.
+- **`extremes`** takes from `--scene FILE` the material its cases start from.
 
 ## Fuzzing
 

@@ -132,9 +132,12 @@ for bad in 0.5 2000 x; do
   rc=$?
   set -e
   [ "$rc" -ne 0 ] || fail "--permeability-factor $bad was accepted"
-  grep -q "permeability" "$work/pf.log" || fail "--permeability-factor $bad: refusal does not name it: $(cat "$work/pf.log")"
-  [ ! -e "$work/pf" ] || fail "--permeability-factor $bad left $work/pf behind"
-  [ "$bad" = x ] || grep -q "0 (automatic) or \[1, 1000\]" "$work/pf.log" ||
+  # "--permeability-factor: ..." is the option parser's refusal; scene validation's would start
+  # "case_hardening_study: error:" instead.
+  grep -q -- "^--permeability-factor: " "$work/pf.log" ||
+    fail "--permeability-factor $bad: not refused by the option parser: $(cat "$work/pf.log")"
+  grep -q "0 (automatic) or \[1, 1000\]" "$work/pf.log" ||
     fail "--permeability-factor $bad: refusal does not state the rule: $(cat "$work/pf.log")"
+  [ ! -e "$work/pf" ] || fail "--permeability-factor $bad left $work/pf behind"
 done
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"

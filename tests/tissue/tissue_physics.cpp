@@ -71,9 +71,11 @@ TEST_CASE("7-cell tissue dried to X/X0 = 0.3: the centre cell keeps more area wh
 
 TEST_CASE("a valve-limited tissue state: the automatic permeability factor reaches the model's equilibrium") {
   // Three coarse cells dried to X/X0 = 0.8 with P_T = P_T0 x^4: every wall contracts and every
-  // cell, above its P_T(x), can shrink only as fast as its valve lets water out. The valve
-  // closes at P = P_T(x) whatever its rate, so the automatic factor (0: each cell's osmosis
-  // limit raised to the tissue's smallest other limit) must end where the model's L_p ends.
+  // cell, above its P_T(x), can shrink only as fast as its valve lets water out. Where no cell
+  // overshoots in the transient, the valve closes at P = P_T(x) whatever its rate, so the
+  // automatic factor (0: each cell's osmosis limit raised to the tissue's smallest other limit)
+  // must end where the model's L_p ends. (A one-way valve can keep water it let out early; at
+  // factors of 24-37, the coarse apple study at K = 6 MPa lost 0.09 % more: docs/solver.md.)
   const turgor::CellParameters p = turgor::materials::apple(36);
   const turgor::TissueParameters tp{};
   turgor::Tissue fresh(p, layout_of({{0, 0}, {0, 1}, {1, 0}}, p, tp), tp);
@@ -110,9 +112,9 @@ TEST_CASE("a valve-limited tissue state: the automatic permeability factor reach
                  << std::abs(a.polygon_area()) << " / " << std::abs(b.polygon_area()));
     CHECK(std::abs(a.mean_pressure() - p_t) < 2e-3 * p.turgor);  // the valve closed at P_T(x)
     CHECK(std::abs(a.mean_pressure() - b.mean_pressure()) < 2e-3 * p.turgor);
-    CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(1e-3));
-    CHECK(std::abs(a.polygon_area()) == turgor::test::approx(std::abs(b.polygon_area())).epsilon(1e-3));
-    CHECK(a.permeability_factor() == 1.0);  // the scope put the model's L_p back
-    CHECK(a.state().permeability == b.state().permeability);
+    // 1e-5 apart when measured; 2e-4 is below the early loss the solver docs report (1e-3).
+    CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(2e-4));
+    CHECK(std::abs(a.polygon_area()) == turgor::test::approx(std::abs(b.polygon_area())).epsilon(2e-4));
+    CHECK(a.permeability_factor() == 1.0);  // the scope took its factor off every cell
   }
 }

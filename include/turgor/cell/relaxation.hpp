@@ -215,12 +215,8 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
     detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
     if (!is_valid_permeability_factor(s.fire.permeability_factor))
-      throw ParameterError("fire.permeability_factor (0 = auto)", s.fire.permeability_factor,
-                           [] {
-                             std::ostringstream o;
-                             o << "0 or [1, " << max_permeability_factor << "]";
-                             return o.str();
-                           }());
+      throw ParameterError("fire.permeability_factor", s.fire.permeability_factor,
+                           std::string(permeability_factor_rule));
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -336,7 +332,7 @@ class QuasiStaticScope {
 /// The programs' settings (docs/solver.md): the quasi-static solver with the residual
 /// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
 /// pass over the particles). FIRE as FireSettings{} has it: the fluid damping and the
-/// permeability factor, which took the study's dried states at 96 wall particles in 2.5x
+/// permeability factor, which took the study's dried states at 96 wall particles in 2.6x
 /// fewer steps together, stay options (docs/solver.md, "Why the two factors stay options").
 [[nodiscard]] inline RelaxationSettings quasi_static_settings() {
   RelaxationSettings s;

@@ -45,6 +45,9 @@ inline constexpr double max_permeability_factor = 1000.0;
 [[nodiscard]] constexpr bool is_valid_permeability_factor(double f) noexcept {
   return f == 0.0 || (f >= 1.0 && f <= max_permeability_factor);
 }
+/// That rule as the error messages of the settings, the scene and the programs state it.
+inline constexpr std::string_view permeability_factor_rule = "0 (automatic) or [1, 1000]";
+static_assert(max_permeability_factor == 1000.0, "permeability_factor_rule states the bound");
 
 struct TimeStepLimits {
   static constexpr double cfl = 0.25;

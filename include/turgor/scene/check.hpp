@@ -69,7 +69,7 @@ namespace detail {
         "valid range with solver = \"quasi_static\": (0, inf); the area-drift criterion (0) is the dynamic solver's only");
   if (!is_valid_permeability_factor(s.relaxation.permeability_factor))
     bad("relaxation.permeability_factor", format_double(s.relaxation.permeability_factor),
-        "valid range: 0 (automatic) or [1, " + format_double(max_permeability_factor) + "]");
+        "valid range: " + std::string(permeability_factor_rule));
   const LayoutSection& l = s.layout;
   if (l.rows < 1 || l.rows > 1000) bad("layout.rows", std::to_string(l.rows), "valid range: [1, 1000]");
   if (l.columns < 1 || l.columns > 1000)

@@ -219,7 +219,7 @@ inline constexpr std::array<Field<RelaxationSection>, 8> relaxation_fields{{
      .meaning = "quasi-static dried states only: factor on the fluid's viscosity while relaxing (vanishes at rest; 1 = the model's; docs/solver.md)",
      .scene = {"fluid_damping"}},
     {.name = "permeability_factor", .member = &RelaxationSection::permeability_factor,
-     .range = {0.0, max_permeability_factor, false, false, "0 (automatic) or at least 1"},
+     .range = {0.0, max_permeability_factor, false, false, permeability_factor_rule},
      .meaning = "quasi-static dried states only: factor on the wall permeability L_p while relaxing, 0 = "
                 "as fast as the step allows, else at least 1 (1 = the model's; docs/solver.md)",
      .scene = {"permeability_factor"}},
