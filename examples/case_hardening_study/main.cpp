@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -120,17 +120,15 @@ int main(int argc, char** argv) {
                               "model's; docs/solver.md)")
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {
-            const std::string rule(turgor::permeability_factor_rule);
-            double f = 0.0;
+            double f = std::numeric_limits<double>::quiet_NaN();  // stays NaN unless v is a number
             try {
               std::size_t used = 0;
-              f = std::stod(v, &used);
-              if (used != v.size()) throw std::invalid_argument(v);
+              const double parsed = std::stod(v, &used);
+              if (used == v.size()) f = parsed;
             } catch (const std::exception&) {  // not a number, or beyond double's range
-              return "permeability factor '" + v + "' is not in " + rule;
             }
-            if (!turgor::is_valid_permeability_factor(f)) return "permeability factor " + v + " is not in " + rule;
-            return {};
+            if (turgor::is_valid_permeability_factor(f)) return {};
+            return "permeability factor '" + v + "' is not in " + std::string(turgor::permeability_factor_rule);
           },
           std::string(turgor::permeability_factor_rule)))
       ->capture_default_str();
