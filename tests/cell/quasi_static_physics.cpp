@@ -232,12 +232,12 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
 
   // A taut dried state, where the equilibrium is unique: the same area with the viscosity x 5
   // while relaxing as with the model's, to the yardstick of the solver tests above (the
-  // dynamics at dt and dt/2 differ by 3.7e-4 in A/A0), in fewer steps. The pressure of this
-  // nearly slack cell is set by the fluid's density, which continuity SPH carries along the path:
-  // measured on this cell, the model's viscosity gives 2.38 kPa (0.86 kPa at dt/2), x 5 gives
-  // -0.78 kPa and x 20 -7.2 kPa, for densities within 2.3e-5 (K = 60 MPa). So the factor is not
-  // free in the pressure of a slack cell; the bound below is that measured offset's, rounded up
-  // (docs/solver.md).
+  // dynamics at dt and dt/2 differ by 3.7e-4 in A/A0). The pressure of this nearly slack cell
+  // is set by the fluid's density, which continuity SPH carries along the path: measured on
+  // this cell with both judged at rest, the model's viscosity gives 2.74 kPa and x 5 1.45 kPa,
+  // A/A0 7e-6 apart (before the check at rest x 5 stopped at -0.78 kPa, in a flow). So the
+  // factor is not free in the pressure of a slack cell; the bound below is that measured
+  // offset's, 6.5e-3 P_T0, rounded up (docs/solver.md).
   const turgor::WaterContentDrying method{};
   turgor::Cell q1 = fresh_cell();
   turgor::Cell q5 = fresh_cell();
@@ -252,8 +252,11 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   INFO("x1: A/A0 " << area_ratio(q1) << " P " << q1.mean_pressure() << " steps " << r1.steps << "; x5: A/A0 "
                    << area_ratio(q5) << " P " << q5.mean_pressure() << " steps " << r5.steps);
   CHECK(std::abs(area_ratio(q5) - area_ratio(q1)) < 1e-3);
-  CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 2.5e-2 * q1.parameters().turgor);
-  CHECK(r5.steps < r1.steps);
+  CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
+  // Judged at rest (RelaxationSettings::confirm_at_rest), the more viscous fluid creeps to
+  // its equilibrium more slowly: the factor does not save steps (docs/solver.md). Before the
+  // check at rest, x 5 stopped earlier with the flow unfinished.
+  CHECK(r5.steps > r1.steps);
   CHECK(q5.fluid_damping() == 1.0);
   CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
 }
@@ -361,4 +364,66 @@ TEST_CASE("a step cap under the residual criterion names the residuals that fail
   CHECK(c.permeability_factor() == 1.0);
   CHECK(r.permeability_factor > 1.0);
   CHECK(c.kinetic_energy() == 0.0);
+}
+
+// The residual criterion judges the net force as the solver stepped it, viscous drag
+// included. A fluid that still flows, with its drag balancing its pressure forces, has a small
+// net force and a large force at rest; a passing check is therefore confirmed at rest
+// (RelaxationSettings::confirm_at_rest). The factor x 5 on the viscosity makes that flow
+// slow enough to show here; in the coarse apple study x 20 ended every dried state with forces
+// at rest 4-22 times the tolerance (docs/solver.md).
+TEST_CASE("a passing check is confirmed at rest: a viscous creeping flow does not count as an equilibrium") {
+  const turgor::WaterContentDrying method{};
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fire.fluid_damping = 5.0;
+  s.max_steps = 400000;
+  turgor::Cell unconfirmed = fresh_cell();
+  turgor::Cell confirmed = fresh_cell();
+  turgor::prepare_dried_state(unconfirmed, 0.6, method);
+  turgor::prepare_dried_state(confirmed, 0.6, method);
+  s.confirm_at_rest = false;
+  const auto ru = turgor::relax(unconfirmed, s);
+  s.confirm_at_rest = true;
+  const auto rc = turgor::relax(confirmed, s);
+  INFO("unconfirmed: " << ru.steps << " steps, force " << ru.residuals.force << ", at rest "
+                       << ru.static_residuals.force << "; confirmed: " << rc.steps << " steps, force "
+                       << rc.residuals.force << ", at rest " << rc.static_residuals.force << " after "
+                       << rc.rest_checks << " checks at rest");
+  REQUIRE(ru.converged());
+  REQUIRE(rc.converged());
+  CHECK(ru.residuals.force < s.force_tolerance);
+  CHECK(ru.rest_checks == 0);
+  // What the net force hid: forces at rest well past the tolerance.
+  CHECK(ru.static_residuals.force > 2.0 * s.force_tolerance);
+  CHECK(rc.static_residuals.force < s.force_tolerance);
+  CHECK(rc.rest_checks >= 1);
+  CHECK(rc.steps > ru.steps);
+  // The end state is at rest with the model's parameters: what the report says is what the
+  // cell has.
+  const auto again = turgor::equilibrium_residuals(confirmed);
+  CHECK(again.force == rc.static_residuals.force);
+  CHECK(confirmed.kinetic_energy() == 0.0);
+}
+
+TEST_CASE("the check at rest leaves a moving state as it was") {
+  // The dynamic solver keeps a state's velocities, and a check at rest that fails must not
+  // change the path: the measurement leaves the state bit for bit as it was.
+  turgor::Cell c = fresh_cell();
+  turgor::prepare_dried_state(c, 0.8, turgor::WaterContentDrying{});
+  for (int n = 0; n < 200; ++n) c.step(0.5 * c.time_step_limits().stable());
+  REQUIRE(c.kinetic_energy() > 0.0);
+  const turgor::Cell before = c;
+  const auto moving = turgor::equilibrium_residuals(c);
+  const auto rest = turgor::detail::residuals_at_rest(c);
+  CHECK(c.fluid().velocity == before.fluid().velocity);
+  CHECK(c.fluid().acceleration == before.fluid().acceleration);
+  CHECK(c.fluid().density_rate == before.fluid().density_rate);
+  CHECK(c.wall().acceleration == before.wall().acceleration);
+  CHECK(turgor::equilibrium_residuals(c).force == moving.force);
+  CHECK(rest.force != moving.force);  // the viscosity and the dashpots gave something
+  // The same as stopping the state itself.
+  turgor::Cell stopped = before;
+  stopped.stop_motion();
+  stopped.compute_rates();
+  CHECK(turgor::equilibrium_residuals(stopped).force == rest.force);
 }

@@ -117,6 +117,16 @@ struct RelaxationSettings {
   /// `kinetic_energy_tolerance`. 0 selects the area-drift criterion instead (dynamic only).
   double force_tolerance = 0.0;
   double pressure_tolerance = 1e-3;     ///< pressure balance allowed (residual criterion)
+  /// Residual criterion: a check that passes is confirmed at rest. The forces of the same
+  /// configuration with every velocity zero must also have their rms below
+  /// `force_tolerance` (RelaxationReport::static_residuals), or the relaxation goes on from
+  /// where it was (the measurement is made on a copy, so the path is the one it would have
+  /// taken).
+  /// Without it the criterion judges the net force as stepped, viscous drag included, and a
+  /// fluid that still flows can pass it: the coarse apple study with `fluid_damping` = 20 ended
+  /// every dried state with forces at rest 4-22 times the tolerance (docs/solver.md). Costs one
+  /// rate evaluation and a copy of the system per passing check.
+  bool confirm_at_rest = true;
   /// Quasi-static: every wall particle's inertia times this while relaxing (its mass is put
   /// back at the end; no equilibrium depends on it). 0: chosen so that the wall's spring and
   /// dashpot limits reach the fluid's acoustic one, at most `max_wall_inertia`. Measured on
@@ -176,6 +186,15 @@ struct RelaxationReport {
   double wall_inertia = 1.0;     ///< quasi-static: the wall-inertia factor used
   double permeability_factor = 1.0;  ///< quasi-static: the largest factor on L_p used (FireSettings)
   EquilibriumResiduals residuals{};  ///< at the last check (computed at every check)
+  /// At the end, at rest and with the model's own parameters: the residuals of the same
+  /// configuration with every velocity zero (so the dashpots and the viscosity, A.4 and A.11,
+  /// give nothing) and without the quasi-static solver's factors (fluid damping, wall inertia,
+  /// permeability factor). `residuals` is judged on the forces as the solver stepped them; a
+  /// flow whose viscous drag balances its pressure forces has a small `residuals.force` and a
+  /// large `static_residuals.force`. A dynamic state keeps its velocities (they are zeroed for
+  /// the measurement only).
+  EquilibriumResiduals static_residuals{};
+  std::size_t rest_checks = 0;  ///< passing checks confirmed at rest (RelaxationSettings::confirm_at_rest)
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
   double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
@@ -186,6 +205,16 @@ struct RelaxationReport {
 };
 
 namespace detail {
+/// The residuals of `system` with every velocity zero, measured on a copy so that `system`
+/// (its velocities, rates and every cached quantity) is left exactly as it was.
+template <class S>
+[[nodiscard]] EquilibriumResiduals residuals_at_rest(const S& system) {
+  S at_rest = system;
+  at_rest.stop_motion();
+  at_rest.compute_rates();
+  return equilibrium_residuals(at_rest);
+}
+
 inline void validate(const RelaxationSettings& s) {
   if (s.max_steps == 0) throw ParameterError("max_steps", 0, "[1, inf)");
   if (s.check_interval == 0) throw ParameterError("check_interval", 0, "[1, inf)");
@@ -490,8 +519,16 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
                                     r.residuals.pressure_balance < s.pressure_tolerance
                               : full && r.area_drift < s.area_drift_tolerance;
     if (n >= s.min_steps && balanced && ke < s.kinetic_energy_tolerance) {
-      r.status = RelaxationStatus::converged;
-      break;
+      if (!residual_criterion || !s.confirm_at_rest) {
+        r.status = RelaxationStatus::converged;
+        break;
+      }
+      ++r.rest_checks;
+      r.static_residuals = detail::residuals_at_rest(cell);
+      if (r.static_residuals.force < s.force_tolerance) {
+        r.status = RelaxationStatus::converged;
+        break;
+      }
     }
   }
   r.fire_resets = fire.resets();
@@ -501,6 +538,9 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     // A quasi-static state is at rest; its pseudo-velocities were FIRE's, not the fluid's.
     cell.stop_motion();
     cell.compute_rates();
+    r.static_residuals = equilibrium_residuals(cell);
+  } else if (!r.converged() || !residual_criterion || !s.confirm_at_rest) {
+    r.static_residuals = detail::residuals_at_rest(cell);
   }
   r.dt = dt;
   r.limits = cell.time_step_limits();
