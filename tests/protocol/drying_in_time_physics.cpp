@@ -29,16 +29,17 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   // A.8's contraction follows each cell's own X/X0; with a/b > 0 a turgid cell's potential
   // rises as it loses water (the wall squeezes it: docs/transport.md §6.1), so the linear check
   // runs with a/b = 0, where A.8 is a spring about the fresh segment length. At the paper's 96
-  // wall particles and with the equilibria converged to 1e-5: at the default 1e-3 their
-  // pressure noise (about 200 Pa against a change of 40 kPa) took the split error to 1 %, and
-  // 48 wall particles leave the capacity 20 % off the round cell's (docs/transport.md §3).
+  // wall particles and with the equilibria converged to 1e-4 (confirmed at rest): at the
+  // default 1e-3, before the check at rest, their pressure noise (about 200 Pa against a
+  // change of 40 kPa) took the split error to 1 %, and 48 wall particles leave the capacity
+  // 20 % off the round cell's (docs/transport.md §3).
   turgor::materials::Material m = turgor::materials::apple_material(96);
   m.cell.contraction_ratio = 0.0;
   const turgor::TissueLayout layout = turgor::layout_from_positions(
       {{0, 0}}, turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
   turgor::Tissue tissue(m.cell, layout, m.tissue);
   turgor::RelaxationSettings settings = turgor::quasi_static_settings();
-  settings.force_tolerance = settings.pressure_tolerance = 1e-5;
+  settings.force_tolerance = settings.pressure_tolerance = 1e-4;
   settings.max_steps = 5'000'000;  // K = 60 MPa: the fresh inflation alone takes more than 400,000
   REQUIRE(turgor::relax(tissue, turgor::fresh_inflation_settings(settings)).status ==
           turgor::RelaxationStatus::converged);
@@ -50,10 +51,10 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   c.air_temperature_c = 25.0;
   const double psi_air = -40e3;  // RH 0.99971: the cell stays turgid, every difference is small
   c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
-  // The split is first order in the water step: at 48 wall particles and 5e-4 the error of (1)
-  // below reached 0.53 % of the change, at 2.5e-4 0.27 %; at 96 and 2.5e-4, 0.63 % (9.4e-5 with
-  // fire.fluid_damping = 20, docs/transport.md §3).
-  c.max_water_step = 2.5e-4;
+  // The split error of (1) below, at 96 wall particles with the equilibria confirmed at rest:
+  // 1.1e-3 of the change at a water step of 1e-3 (11 equilibria), 4.8e-5 at 2.5e-4 (30). Before
+  // the check at rest it was 0.63 % at 2.5e-4: equilibria that had not come to rest, not the split.
+  c.max_water_step = 1e-3;
   turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
 
   // The linear solution: dW/dt = -S e' (psi - psi_air), psi = psi0 + (W - W0) / C, so
@@ -97,11 +98,12 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
     CHECK(err <= 0.01);
   }
   // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp): the
-  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0215 at
-  // K = 60 MPa (1.0285 with fire.fluid_damping = 20; at K = 6 MPa 1.0302, 1.020 at the default
-  // tolerances, 1.0315 at 1e-7; the oracle's own secant over this range is 0.4 % below its
-  // tangent). The issue's 1 % is not met, and docs/transport.md §3
-  // takes the 3 % apart: the fluid gives 8 % more water per wall volume than the wall encloses
+  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0291 here
+  // (capacity_check: 1.0294 at 1e-4, 1.0308 at 1e-5; before the check at rest 1.0215 at 1e-5,
+  // its equilibria still moving; the oracle's own secant over this range is 0.4 % below its
+  // tangent). The fresh state's own tolerance matters: inflated to 1e-3 only, the same run
+  // measures 1.0158 with 0.17 % less fresh water. The issue's 1 % is not met, and
+  // docs/transport.md §3 takes the 3 % apart: the fluid gives 8 % more water per wall volume than the wall encloses
   // (its gap to the wall narrows as the pressure rises), and the fluid's pressure follows the
   // wall 3.5 % faster than Young-Laplace on the wall line, which makes the cell stiffer. The
   // bound is the measured error with room for the tolerance's 1 %. It fails for a missing term
