@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
   o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
   auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
                               "factor on the fluid's viscosity while the quasi-static solver relaxes a dried "
-                              "state (faster wrinkled states; 1 = the model's; docs/solver.md)")
+                              "state (1 = the model's; judged at rest it mostly costs steps instead of saving them: docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_damping))->capture_default_str();
   auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
                               "factor on the wall permeability while the quasi-static solver relaxes a dried "
