@@ -154,8 +154,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
       return;
     }
-    plan.log(detail::format("    %s: %s after %zu steps, %.1f s\n", what.c_str(), std::string(name(o.status)).c_str(),
-                            o.steps, o.seconds));
+    plan.log(detail::format("    %s: %s after %zu steps, %.1f s (force residual at rest %.1e)\n", what.c_str(),
+                            std::string(name(o.status)).c_str(), o.steps, o.seconds, rr.static_residuals.force));
     if (o.status == RelaxationStatus::step_cap) plan.log("    " + what + ": " + o.message + "\n");
     ++(is_fresh ? fresh_run_n : dried_run_n);
     (is_fresh ? fresh_seconds : dried_seconds) += o.seconds;
