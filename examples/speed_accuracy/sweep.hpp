@@ -271,7 +271,9 @@ inline turgor::io::CheckpointMetadata fingerprint(const std::string& case_name, 
   std::snprintf(buf, sizeof buf, "n_w %d kernel %s dt %.17g K %.17g tol %.17g kd %d cont %d wi %.17g relax %s max_steps %zu",
                 c.wall_particles, c.kernel.c_str(), c.dt_factor, c.k_scale, c.tolerance_scale, c.kinetic_damping ? 1 : 0,
                 c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps);
-  return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf}};
+  // "criterion": points judged before version 0.7 were not confirmed at rest (docs/solver.md).
+  return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf},
+          {"criterion", "residual, confirmed at rest"}};
 }
 
 struct Row {

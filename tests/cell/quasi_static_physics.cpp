@@ -254,9 +254,10 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   CHECK(std::abs(area_ratio(q5) - area_ratio(q1)) < 1e-3);
   CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
   // Judged at rest (RelaxationSettings::confirm_at_rest), the more viscous fluid creeps to
-  // its equilibrium more slowly: the factor does not save steps (docs/solver.md). Before the
-  // check at rest, x 5 stopped earlier with the flow unfinished.
-  CHECK(r5.steps > r1.steps);
+  // its equilibrium more slowly: measured 164,800 steps against 44,250 (docs/solver.md). Before
+  // the check at rest, x 5 stopped earlier with the flow unfinished. A cost, not a property, so
+  // it is reported, not checked.
+  MESSAGE("steps: x 1 " << r1.steps << ", x 5 " << r5.steps);
   CHECK(q5.fluid_damping() == 1.0);
   CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
 }
@@ -398,16 +399,44 @@ TEST_CASE("a passing check is confirmed at rest: a viscous creeping flow does no
   CHECK(rc.static_residuals.force < s.force_tolerance);
   CHECK(rc.rest_checks >= 1);
   CHECK(rc.steps > ru.steps);
-  // The end state is at rest with the model's parameters: what the report says is what the
-  // cell has.
-  const auto again = turgor::equilibrium_residuals(confirmed);
-  CHECK(again.force == rc.static_residuals.force);
-  CHECK(confirmed.kinetic_energy() == 0.0);
+  CHECK(turgor::quasi_static_settings().confirm_at_rest);  // the programs' default
 }
 
-TEST_CASE("the check at rest leaves a moving state as it was") {
-  // The dynamic solver keeps a state's velocities, and a check at rest that fails must not
-  // change the path: the measurement leaves the state bit for bit as it was.
+TEST_CASE("a check at rest that fails leaves the path as it was") {
+  // Confirmed or not, the first 20,000 steps of the creeping relaxation above are the same
+  // steps: with confirm_at_rest the checks that pass as stepped are tested at rest (and fail,
+  // the flow is unfinished); without it, and with a kinetic-energy tolerance no check can meet,
+  // none is. Positions and densities must agree bit for bit.
+  const turgor::WaterContentDrying method{};
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fire.fluid_damping = 5.0;
+  s.max_steps = 20000;
+  turgor::Cell tested = fresh_cell();
+  turgor::Cell untested = fresh_cell();
+  turgor::prepare_dried_state(tested, 0.6, method);
+  turgor::prepare_dried_state(untested, 0.6, method);
+  const auto rt = turgor::relax(tested, s);
+  s.confirm_at_rest = false;
+  s.kinetic_energy_tolerance = 1e-300;
+  const auto ru = turgor::relax(untested, s);
+  INFO("tested: " << rt.rest_checks << " checks at rest, " << rt.steps << " steps; untested: " << ru.steps << " steps");
+  REQUIRE(rt.status == turgor::RelaxationStatus::step_cap);
+  REQUIRE(ru.status == turgor::RelaxationStatus::step_cap);
+  CHECK(rt.rest_checks > 0);
+  CHECK(ru.rest_checks == 0);
+  CHECK(tested.fluid().position == untested.fluid().position);
+  CHECK(tested.fluid().density == untested.fluid().density);
+  CHECK(tested.fluid().mass == untested.fluid().mass);
+  CHECK(tested.wall().position == untested.wall().position);
+  // The step cap names the check at rest that kept failing.
+  const std::string msg = turgor::outcome_message(rt, settings(turgor::RelaxationSolver::quasi_static));
+  CHECK(msg.find("force residual at rest") != std::string::npos);
+  CHECK(rt.static_residuals.force > s.force_tolerance);
+}
+
+TEST_CASE("the check at rest measures a moving state at rest") {
+  // The dynamic solver keeps a state's velocities: the measurement at rest is that of the
+  // state stopped, and the state keeps its own.
   turgor::Cell c = fresh_cell();
   turgor::prepare_dried_state(c, 0.8, turgor::WaterContentDrying{});
   for (int n = 0; n < 200; ++n) c.step(0.5 * c.time_step_limits().stable());

@@ -186,7 +186,9 @@ struct FireSettings {
   /// rest the viscosity vanishes, so the equilibrium's forces do not depend on it (the
   /// continuity density's path memory does, a little: docs/solver.md); it damps the fluid's
   /// slow sloshing, which with the model's viscosity left the force residual of wrinkled tissue
-  /// states hovering about the tolerance for 10^5 steps. It lowers the viscous stable step
+  /// states hovering about the tolerance for 10^5 steps, but it slows the creeping flow to the
+  /// equilibrium as much: judged at rest (RelaxationSettings::confirm_at_rest) it mostly costs
+  /// steps instead of saving them (docs/solver.md, "Confirmed at rest"). It lowers the viscous stable step
   /// with it (0.125 h^2 rho0 / (mu factor)); docs/solver.md has the measured trade (fold pattern
   /// included). 1, the model's viscosity, is the default.
   double fluid_damping = 1.0;

@@ -8,7 +8,8 @@
 /// With `force_tolerance` > 0 (the residual criterion, the programs' choice; required by the
 /// quasi-static solver) a state is converged when, at a check, the rms force residual is below
 /// `force_tolerance`, the pressure balance below `pressure_tolerance` (equilibrium_residuals)
-/// and KE/E_ref below `kinetic_energy_tolerance`. With `force_tolerance` = 0 (the library
+/// and KE/E_ref below `kinetic_energy_tolerance`, and (with `confirm_at_rest`, the default)
+/// when the rms force of the same configuration at rest is below `force_tolerance` too. With `force_tolerance` = 0 (the library
 /// default) it is converged when, at a check, both
 ///  - the relative drift of the wall-polygon area over the last `window_steps` steps,
 ///    |A(now) - A(now - window)| / A(now), is below `area_drift_tolerance`, and
@@ -194,7 +195,9 @@ struct RelaxationReport {
   /// large `static_residuals.force`. A dynamic state keeps its velocities (they are zeroed for
   /// the measurement only).
   EquilibriumResiduals static_residuals{};
-  std::size_t rest_checks = 0;  ///< passing checks confirmed at rest (RelaxationSettings::confirm_at_rest)
+  /// Checks that passed as stepped and were tested at rest (RelaxationSettings::confirm_at_rest);
+  /// in a converged state all but the last failed there.
+  std::size_t rest_checks = 0;
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
   double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
@@ -361,8 +364,8 @@ class QuasiStaticScope {
 /// The programs' settings (docs/solver.md): the quasi-static solver with the residual
 /// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
 /// pass over the particles). FIRE as FireSettings{} has it: the fluid damping and the
-/// permeability factor, which took the study's dried states at 96 wall particles in 2.6x
-/// fewer steps together, stay options (docs/solver.md, "Why the two factors stay options").
+/// permeability factor stay options (docs/solver.md, "Why the two factors stay options"; judged
+/// at rest the fluid damping saves no steps, "Confirmed at rest").
 [[nodiscard]] inline RelaxationSettings quasi_static_settings() {
   RelaxationSettings s;
   s.solver = RelaxationSolver::quasi_static;
@@ -557,12 +560,16 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     case RelaxationStatus::stopped: msg << "turgor: relaxation stopped on request after " << r.steps << " steps"; break;
     case RelaxationStatus::step_cap:
       msg << "turgor: relaxation did not converge within max_steps = " << s.max_steps << ": ";
-      if (s.force_tolerance > 0.0)
+      if (s.force_tolerance > 0.0) {
         msg << "force residual " << r.residuals.force << " (force_tolerance " << s.force_tolerance
             << "), pressure balance " << r.residuals.pressure_balance << " (pressure_tolerance "
             << s.pressure_tolerance << ")";
-      else
+        if (s.confirm_at_rest)
+          msg << ", force residual at rest " << r.static_residuals.force << " (force_tolerance "
+              << s.force_tolerance << "; " << r.rest_checks << " checks at rest)";
+      } else {
         msg << "area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance << ")";
+      }
       msg << ", kinetic energy " << r.kinetic_energy << " (tolerance " << s.kinetic_energy_tolerance << ")";
       break;
   }
