@@ -373,15 +373,26 @@ TEST_CASE("a step cap under the residual criterion names the residuals that fail
 // (RelaxationSettings::confirm_at_rest). The factor x 5 on the viscosity makes that flow
 // slow enough to show here; in the coarse apple study x 20 ended every dried state with forces
 // at rest 4-22 times the tolerance (docs/solver.md).
-TEST_CASE("a passing check is confirmed at rest: a viscous creeping flow does not count as an equilibrium") {
-  const turgor::WaterContentDrying method{};
+namespace {
+// The creeping relaxation of the two tests below: the taut state X/X0 = 0.6 of the fresh cell,
+// relaxed quasi-statically with the viscosity x 5.
+turgor::RelaxationSettings creeping_settings(std::size_t max_steps) {
   turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
   s.fire.fluid_damping = 5.0;
-  s.max_steps = 400000;
-  turgor::Cell unconfirmed = fresh_cell();
-  turgor::Cell confirmed = fresh_cell();
-  turgor::prepare_dried_state(unconfirmed, 0.6, method);
-  turgor::prepare_dried_state(confirmed, 0.6, method);
+  s.max_steps = max_steps;
+  return s;
+}
+turgor::Cell taut_cell() {
+  turgor::Cell c = fresh_cell();
+  turgor::prepare_dried_state(c, 0.6, turgor::WaterContentDrying{});
+  return c;
+}
+}  // namespace
+
+TEST_CASE("a passing check is confirmed at rest: a viscous creeping flow does not count as an equilibrium") {
+  turgor::RelaxationSettings s = creeping_settings(400000);
+  turgor::Cell unconfirmed = taut_cell();
+  turgor::Cell confirmed = taut_cell();
   s.confirm_at_rest = false;
   const auto ru = turgor::relax(unconfirmed, s);
   s.confirm_at_rest = true;
@@ -407,14 +418,9 @@ TEST_CASE("a check at rest that fails leaves the path as it was") {
   // steps: with confirm_at_rest the checks that pass as stepped are tested at rest (and fail,
   // the flow is unfinished); without it, and with a kinetic-energy tolerance no check can meet,
   // none is. Positions and densities must agree bit for bit.
-  const turgor::WaterContentDrying method{};
-  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
-  s.fire.fluid_damping = 5.0;
-  s.max_steps = 20000;
-  turgor::Cell tested = fresh_cell();
-  turgor::Cell untested = fresh_cell();
-  turgor::prepare_dried_state(tested, 0.6, method);
-  turgor::prepare_dried_state(untested, 0.6, method);
+  turgor::RelaxationSettings s = creeping_settings(20000);
+  turgor::Cell tested = taut_cell();
+  turgor::Cell untested = taut_cell();
   const auto rt = turgor::relax(tested, s);
   s.confirm_at_rest = false;
   s.kinetic_energy_tolerance = 1e-300;
