@@ -62,9 +62,7 @@ turgor::protocol::StudyPlan plan_of(const sc::Scene& scene, const std::vector<st
                       {"method", std::string(sc::name(scene.method))}, {"scene", sc::to_toml(physics)},
                       {"kinetic_damping", std::to_string(plan.kinetic_damping)}, {"format", "case_hardening_study 1"},
                       // States judged before version 0.7 were not confirmed at rest (docs/solver.md).
-                      {"criterion", plan.relaxation.force_tolerance <= 0.0 ? "area drift"
-                                    : plan.relaxation.confirm_at_rest  ? "residual, confirmed at rest"
-                                                                       : "residual"}};
+                      {"criterion", std::string(turgor::criterion_name(plan.relaxation))}};
   plan.log = [](const std::string& line) { std::fputs(line.c_str(), stderr); };
   return plan;
 }

@@ -522,13 +522,12 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
                                     r.residuals.pressure_balance < s.pressure_tolerance
                               : full && r.area_drift < s.area_drift_tolerance;
     if (n >= s.min_steps && balanced && ke < s.kinetic_energy_tolerance) {
-      if (!residual_criterion || !s.confirm_at_rest) {
-        r.status = RelaxationStatus::converged;
-        break;
+      const bool confirm = residual_criterion && s.confirm_at_rest;
+      if (confirm) {
+        ++r.rest_checks;
+        r.static_residuals = detail::residuals_at_rest(cell);
       }
-      ++r.rest_checks;
-      r.static_residuals = detail::residuals_at_rest(cell);
-      if (r.static_residuals.force < s.force_tolerance) {
+      if (!confirm || r.static_residuals.force < s.force_tolerance) {
         r.status = RelaxationStatus::converged;
         break;
       }
@@ -542,12 +541,19 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     cell.stop_motion();
     cell.compute_rates();
     r.static_residuals = equilibrium_residuals(cell);
-  } else if (!r.converged() || !residual_criterion || !s.confirm_at_rest) {
-    r.static_residuals = detail::residuals_at_rest(cell);
+  } else {
+    r.static_residuals = detail::residuals_at_rest(cell);  // the end state keeps its velocities
   }
   r.dt = dt;
   r.limits = cell.time_step_limits();
   return r;
+}
+
+/// The convergence criterion that `s` judges by, in words: what a checkpoint's fingerprint
+/// records, so that a state judged by one criterion is not resumed into a run judged by another.
+[[nodiscard]] inline std::string_view criterion_name(const RelaxationSettings& s) noexcept {
+  if (!(s.force_tolerance > 0.0)) return "area drift";
+  return s.confirm_at_rest ? "residual, confirmed at rest" : "residual";
 }
 
 /// The outcome of `r` (relaxed with settings `s`) in words, e.g. for a step cap "turgor:
