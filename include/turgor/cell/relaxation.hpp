@@ -3,7 +3,9 @@
 /// Relaxation of a cell or tissue to the equilibrium of its current state, by one of two
 /// solvers (`RelaxationSettings::solver`, docs/solver.md): `dynamic`, the time-accurate step
 /// with optional kinetic damping, or `quasi_static`, FIRE on the same step
-/// (cell/quasi_static.hpp).
+/// (cell/quasi_static.hpp). A quasi-static relaxation may hand a state FIRE has not settled
+/// within `fire.step_share` of `max_steps` to the dynamic solver for the rest
+/// (FireSettings::step_share; the programs do so in the fresh inflation only).
 ///
 /// With `force_tolerance` > 0 (the residual criterion, the programs' choice; required by the
 /// quasi-static solver) a state is converged when, at a check, the rms force residual is below
@@ -198,6 +200,9 @@ struct RelaxationReport {
   /// Checks that passed as stepped and were tested at rest (RelaxationSettings::confirm_at_rest);
   /// in a converged state all but the last failed there.
   std::size_t rest_checks = 0;
+  /// Quasi-static: the FIRE steps after which the dynamic solver took over
+  /// (FireSettings::step_share); 0 where FIRE settled the state itself (or was not used).
+  std::size_t fire_steps_before_fallback = 0;
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
   double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
@@ -249,6 +254,11 @@ inline void validate(const RelaxationSettings& s) {
     if (!is_valid_permeability_factor(s.fire.permeability_factor))
       throw ParameterError("fire.permeability_factor", s.fire.permeability_factor,
                            std::string(permeability_factor_rule));
+    if (!(s.fire.step_share > 0.0 && s.fire.step_share <= 1.0))
+      throw ParameterError("fire.step_share (share of max_steps for FIRE)", s.fire.step_share, "(0, 1]");
+    if (!(s.fire.fresh_step_share > 0.0 && s.fire.fresh_step_share <= 1.0))
+      throw ParameterError("fire.fresh_step_share (share of max_steps for FIRE in a fresh inflation)",
+                           s.fire.fresh_step_share, "(0, 1]");
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -387,13 +397,14 @@ class QuasiStaticScope {
   s.wall_inertia = 0.0;
   s.fire.fluid_damping = 1.0;
   s.fire.permeability_factor = 1.0;
+  s.fire.step_share = s.fire.fresh_step_share;
   return s;
 }
 
-/// Relaxes `cell` in its current state. See the file comment for the criteria and solvers.
+namespace detail {
+/// relax() with one solver throughout (no FIRE fallback).
 template <class CellT>
-RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_token stop = {}) {
-  detail::validate(s);
+RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s, std::stop_token stop) {
   const bool quasi_static = s.solver == RelaxationSolver::quasi_static;
   const bool residual_criterion = s.force_tolerance > 0.0;
   const double e_ref = reference_energy(cell);
@@ -548,6 +559,49 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   r.limits = cell.time_step_limits();
   return r;
 }
+}  // namespace detail
+
+/// Relaxes `cell` in its current state. See the file comment for the criteria and solvers;
+/// with the quasi-static solver, FIRE takes at most FireSettings::step_share of the steps and
+/// the dynamic solver the rest (RelaxationReport::fire_steps_before_fallback).
+template <class CellT>
+RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_token stop = {}) {
+  detail::validate(s);
+  const auto fire_steps = static_cast<std::size_t>(std::floor(s.fire.step_share * static_cast<double>(s.max_steps)));
+  if (s.solver != RelaxationSolver::quasi_static || fire_steps >= s.max_steps || fire_steps == 0)
+    return detail::relax_with_one_solver(cell, s, stop);
+  RelaxationSettings first = s;
+  first.max_steps = fire_steps;
+  RelaxationReport a = detail::relax_with_one_solver(cell, first, stop);
+  if (a.status != RelaxationStatus::step_cap) return a;
+  RelaxationSettings rest = s;
+  rest.solver = RelaxationSolver::dynamic;
+  rest.max_steps = s.max_steps - a.steps;
+  if (s.observer)  // steps counted from the start of the state
+    rest.observer = [&s, offset = a.steps, time = a.time](RelaxationProgress p) {
+      p.steps += offset;
+      p.time += time;
+      p.max_steps = s.max_steps;
+      s.observer(p);
+    };
+  RelaxationReport r = detail::relax_with_one_solver(cell, rest, stop);
+  r.solver = RelaxationSolver::quasi_static;
+  r.fire_steps_before_fallback = a.steps;
+  r.steps += a.steps;
+  r.time += a.time;
+  r.min_dt = std::min(r.min_dt, a.min_dt);
+  r.fire_resets = a.fire_resets;
+  r.move_capped = a.move_capped;
+  r.wall_inertia = a.wall_inertia;
+  r.permeability_factor = a.permeability_factor;
+  r.rest_checks += a.rest_checks;
+  r.guard_checks += a.guard_checks;
+  r.dt_reductions += a.dt_reductions;
+  r.peak_kinetic_energy = std::max(r.peak_kinetic_energy, a.peak_kinetic_energy);
+  r.peak_kinetic_energy_growth = std::max(r.peak_kinetic_energy_growth, a.peak_kinetic_energy_growth);
+  r.peak_density_error = std::max(r.peak_density_error, a.peak_density_error);
+  return r;
+}
 
 /// The convergence criterion that `s` judges by, in words: what a checkpoint's fingerprint
 /// records, so that a state judged by one criterion is not resumed into a run judged by another.
@@ -573,6 +627,9 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
         if (s.confirm_at_rest)
           msg << ", force residual at rest " << r.static_residuals.force << " (force_tolerance "
               << s.force_tolerance << "; " << r.rest_checks << " checks at rest)";
+        if (r.fire_steps_before_fallback > 0)
+          msg << "; FIRE for " << r.fire_steps_before_fallback << " steps (fire.step_share " << s.fire.step_share
+              << "), then the dynamic solver";
       } else {
         msg << "area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance << ")";
       }

@@ -131,7 +131,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
   io::CsvTable relaxations({"state", "solver", "status", "loaded", "steps", "seconds", "force_residual",
                             "max_force_residual", "pressure_balance", "kinetic_energy", "fire_resets",
                             "kinetic_damping_resets", "wall_inertia", "min_dt_ns",
-                            "permeability_factor", "static_force_residual", "rest_checks"});
+                            "permeability_factor", "static_force_residual", "rest_checks",
+                            "fire_steps_before_fallback"});
   protocol.on_state = [&](const std::string& what, const StateOutcome& o) {
     const bool is_fresh = what.ends_with(" fresh");
     ++result.done_states;
@@ -148,7 +149,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(static_cast<double>(rr.fire_resets)),
                          measured(static_cast<double>(rr.kinetic_damping_resets)), measured(rr.wall_inertia),
                          measured(rr.min_dt * 1e9), measured(rr.permeability_factor),
-                         measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks))});
+                         measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks)),
+                         measured(static_cast<double>(rr.fire_steps_before_fallback))});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
