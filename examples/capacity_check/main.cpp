@@ -97,6 +97,7 @@ int run(const Options& o) {
   turgor::RelaxationSettings settings = turgor::quasi_static_settings();
   settings.force_tolerance = settings.pressure_tolerance = o.tolerance;
   settings.max_steps = 5'000'000;
+  settings.fire.fresh_steps_before_fallback = 0;  // FIRE alone: at this tolerance it is slow, not stalled
   if (turgor::relax(tissue, turgor::fresh_inflation_settings(settings)).status != turgor::RelaxationStatus::converged)
     throw turgor::Error("capacity_check: the fresh cell did not converge within 5e6 steps");
   tissue.set_fresh_reference();

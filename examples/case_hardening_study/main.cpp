@@ -29,7 +29,7 @@ struct Options {  // the command line; the effective values are read back from t
   std::string out = "study", resolution = "paper", method = "water_content", relaxation = "quasi_static";
   std::vector<std::string> materials{"apple", "potato", "carrot", "grape"};
   std::vector<double> states{1.0, 0.8, 0.6, 0.4, 0.3};
-  std::size_t max_steps = 400000;
+  std::size_t max_steps = 1000000;  // apple at 96 wall particles: uniform X/X0 = 0.4 takes 501,350 (docs/solver.md)
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
   double fluid_damping = turgor::quasi_static_settings().fire.fluid_damping;
   double permeability_factor = turgor::quasi_static_settings().fire.permeability_factor;

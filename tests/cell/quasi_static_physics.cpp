@@ -463,32 +463,32 @@ TEST_CASE("the check at rest measures a moving state at rest") {
   CHECK(turgor::equilibrium_residuals(stopped).force == rest.force);
 }
 
-// FireSettings::step_share: a state FIRE has not settled within its share of max_steps goes on,
-// at rest, with the dynamic solver. The programs' fresh inflations use 0.5 because FIRE can
-// stall where the fluid creeps (grape's coarse fresh tissue, docs/solver.md): too large a case
-// for this suite, so what is checked here is that the fallback is exactly FIRE for its share
-// followed by the dynamic solver for the rest, and that it is reported.
-TEST_CASE("FIRE's share of the steps: the dynamic solver goes on from where FIRE stopped") {
+// FireSettings::steps_before_fallback: a state FIRE has not settled within that many steps goes
+// on, at rest, with the dynamic solver. The programs' fresh inflations use 200,000 because FIRE
+// can stall where the fluid creeps (grape's coarse fresh tissue, docs/solver.md): too large a
+// case for this suite, so what is checked here is that the fallback is exactly FIRE for its
+// steps followed by the dynamic solver for the rest, and that it is reported.
+TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stopped") {
   turgor::RelaxationSettings s = creeping_settings(4000);
   s.kinetic_energy_tolerance = 1e-300;  // no check can pass: both phases run to their caps
   s.kinetic_damping_interval = 10;      // used by the dynamic phase only
-  s.fire.step_share = 0.5;
+  s.fire.steps_before_fallback = 2500;
   turgor::Cell shared = taut_cell();
   const auto r = turgor::relax(shared, s);
   REQUIRE(r.status == turgor::RelaxationStatus::step_cap);
   CHECK(r.steps == 4000);
-  CHECK(r.fire_steps_before_fallback == 2000);
+  CHECK(r.fire_steps_before_fallback == 2500);
   CHECK(r.solver == turgor::RelaxationSolver::quasi_static);
   CHECK(r.kinetic_damping_resets > 0);
-  // By hand: FIRE alone for 2,000 steps, then the dynamic solver for 2,000.
+  // By hand: FIRE alone for 2,500 steps, then the dynamic solver for 1,500.
   turgor::Cell by_hand = taut_cell();
   turgor::RelaxationSettings first = s;
-  first.fire.step_share = 1.0;
-  first.max_steps = 2000;
+  first.fire.steps_before_fallback = 0;
+  first.max_steps = 2500;
   const auto a = turgor::relax(by_hand, first);
   turgor::RelaxationSettings rest = s;
   rest.solver = turgor::RelaxationSolver::dynamic;
-  rest.max_steps = 2000;
+  rest.max_steps = 1500;
   const auto b = turgor::relax(by_hand, rest);
   CHECK(a.fire_steps_before_fallback == 0);
   CHECK(shared.fluid().position == by_hand.fluid().position);
@@ -500,26 +500,19 @@ TEST_CASE("FIRE's share of the steps: the dynamic solver goes on from where FIRE
   CHECK(r.fire_resets == a.fire_resets);
   CHECK(r.static_residuals.force == b.static_residuals.force);
   const std::string msg = turgor::outcome_message(r, s);
-  CHECK(msg.find("FIRE for 2000 steps") != std::string::npos);
+  CHECK(msg.find("FIRE for 2500 steps") != std::string::npos);
   CHECK(msg.find("then the dynamic solver") != std::string::npos);
-  // A share of 1 is FIRE alone.
-  s.fire.step_share = 1.0;
-  turgor::Cell all_fire = taut_cell();
-  const auto f = turgor::relax(all_fire, s);
-  CHECK(f.fire_steps_before_fallback == 0);
-  CHECK(f.kinetic_damping_resets == 0);
-  CHECK(f.steps == 4000);
-  // Refused by name.
-  for (const double bad : {0.0, -0.5, 1.5, std::nan("")}) {
-    s.fire.step_share = bad;
-    turgor::Cell c = taut_cell();
-    CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.step_share"), turgor::ParameterError);
+  // 0, or a budget that reaches the cap, is FIRE alone.
+  for (const std::size_t budget : {std::size_t{0}, std::size_t{4000}}) {
+    s.fire.steps_before_fallback = budget;
+    turgor::Cell all_fire = taut_cell();
+    const auto f = turgor::relax(all_fire, s);
+    CHECK(f.fire_steps_before_fallback == 0);
+    CHECK(f.kinetic_damping_resets == 0);
+    CHECK(f.steps == 4000);
   }
-  s.fire.step_share = 0.5;
-  s.fire.fresh_step_share = 0.0;
-  turgor::Cell c = taut_cell();
-  CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.fresh_step_share"), turgor::ParameterError);
-  // The programs: FIRE alone in dried states, half the steps in the fresh inflation.
-  CHECK(turgor::quasi_static_settings().fire.step_share == 1.0);
-  CHECK(turgor::fresh_inflation_settings(turgor::quasi_static_settings()).fire.step_share == 0.5);
+  // The programs: FIRE alone in dried states, 200,000 FIRE steps in the fresh inflation.
+  CHECK(turgor::quasi_static_settings().fire.steps_before_fallback == 0);
+  CHECK(turgor::fresh_inflation_settings(turgor::quasi_static_settings()).fire.steps_before_fallback == 200000);
+  CHECK(turgor::fresh_inflation_settings(turgor::RelaxationSettings{}).fire.steps_before_fallback == 0);  // FIRE alone
 }

@@ -41,6 +41,7 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   turgor::RelaxationSettings settings = turgor::quasi_static_settings();
   settings.force_tolerance = settings.pressure_tolerance = 1e-4;
   settings.max_steps = 5'000'000;  // K = 60 MPa: the fresh inflation alone takes more than 400,000
+  settings.fire.fresh_steps_before_fallback = 0;  // FIRE alone: at this tolerance it is slow, not stalled
   REQUIRE(turgor::relax(tissue, turgor::fresh_inflation_settings(settings)).status ==
           turgor::RelaxationStatus::converged);
   tissue.set_fresh_reference();

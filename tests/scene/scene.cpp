@@ -126,7 +126,7 @@ kinetic_damping = 50
 area_drift_tolerance = 3e-5
 fluid_damping = 5
 permeability_factor = 0
-fresh_fire_share = 0.25
+fresh_fire_steps = 12345
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -151,10 +151,11 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(sc::relaxation_settings(s).fire.fluid_damping == 5.0);
   CHECK(s.relaxation.permeability_factor == 0.0);
   CHECK(sc::relaxation_settings(s).fire.permeability_factor == 0.0);
-  CHECK(s.relaxation.fresh_fire_share == 0.25);
-  CHECK(sc::relaxation_settings(s).fire.step_share == 1.0);  // dried states: FIRE alone
-  CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.step_share == 0.25);
-  CHECK(sc::relaxation_settings(sc::Scene{}).fire.fresh_step_share == turgor::quasi_static_settings().fire.fresh_step_share);
+  CHECK(s.relaxation.fresh_fire_steps == 12345);
+  CHECK(sc::relaxation_settings(s).fire.steps_before_fallback == 0);  // dried states: FIRE alone
+  CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.steps_before_fallback == 12345);
+  CHECK(sc::relaxation_settings(sc::Scene{}).fire.fresh_steps_before_fallback ==
+        turgor::quasi_static_settings().fire.fresh_steps_before_fallback);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -272,10 +273,9 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
   CHECK(contains(fd, "'relaxation.fluid_damping'"));
   CHECK(contains(fd, "[1, 1000]"));
-  for (const char* bad : {"0", "1.5"}) {
-    const std::string fs = error_of(std::string("[relaxation]\nfresh_fire_share = ") + bad + "\n");
-    CHECK(contains(fs, "'relaxation.fresh_fire_share'"));
-    CHECK(contains(fs, "(0, 1]"));
+  for (const char* bad : {"-1", "1.5"}) {
+    const std::string fs = error_of(std::string("[relaxation]\nfresh_fire_steps = ") + bad + "\n");
+    CHECK(contains(fs, "'relaxation.fresh_fire_steps'"));
   }
   for (const char* bad : {"0.5", "2000", "-1"}) {
     const std::string pf = error_of(std::string("[relaxation]\npermeability_factor = ") + bad + "\n");

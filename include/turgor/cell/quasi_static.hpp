@@ -203,19 +203,25 @@ struct FireSettings {
   /// states whose wall must creep through the valve (a cell that expels water contracts only
   /// as fast as A.18 lets it out: docs/solver.md). 1, the model's L_p, is the default.
   double permeability_factor = 1.0;
-  /// The share of RelaxationSettings::max_steps that FIRE may take, in (0, 1]. A state it has
-  /// not settled by then goes on from where FIRE left it, at rest, with the dynamic solver for
-  /// the rest of the steps (its kinetic damping as RelaxationSettings::kinetic_damping_interval
-  /// says), judged by the same criterion. 1: FIRE alone.
-  double step_share = 1.0;
-  /// step_share in a fresh inflation (fresh_inflation_settings() sets step_share to it). FIRE
-  /// can stall there: where the fluid creeps, its velocity resets (P <= 0, with the viscous
-  /// drag in the power) stop the flow that would settle it. Grape's coarse fresh tissue held a
-  /// force residual of 3-6e-3 under FIRE for 400,000 steps; 150,000 FIRE steps and then 91,050
-  /// dynamic ones converged it. A dried state keeps FIRE alone: there the dynamic solver is
-  /// the slower one (the coarse apple tissue at X/X0 = 0.4 ended its 400,000 dynamic steps at
-  /// a force residual of 0.34; docs/solver.md).
-  double fresh_step_share = 0.5;
+  /// FIRE's own step budget: a state it has not settled within this many steps goes on from
+  /// where FIRE left it, at rest, with the dynamic solver for the rest of
+  /// RelaxationSettings::max_steps (its kinetic damping as
+  /// RelaxationSettings::kinetic_damping_interval says), judged by the same criterion. 0 (the
+  /// default): FIRE alone.
+  std::size_t steps_before_fallback = 0;
+  /// steps_before_fallback in a fresh inflation (fresh_inflation_settings() copies it there);
+  /// 0 here (FIRE alone), 200,000 in the programs' settings (quasi_static_settings()).
+  /// FIRE can stall there: where the fluid creeps, its velocity resets (P <= 0, with the
+  /// viscous drag in the power) stop the flow that would settle it. Grape's coarse fresh tissue
+  /// held a force residual of 3-6e-3 under FIRE for 400,000 steps; 150,000 FIRE steps and then
+  /// 91,050 dynamic ones converged it. Apple's fresh states take 89,350 (coarse) and 161,850
+  /// steps (96 wall particles) under FIRE, so 200,000 leaves them as they were. A dried
+  /// state keeps FIRE alone: there the dynamic solver is the slower one (the coarse apple
+  /// tissue at X/X0 = 0.4 ended its 400,000 dynamic steps at a force residual of 0.34;
+  /// docs/solver.md). Relaxations to a tolerance far below the programs' 1e-3 take FIRE longer
+  /// without a stall (the single cell of capacity_check: more than 400,000 steps at 1e-4), so
+  /// it is a setting of the programs, not of FIRE.
+  std::size_t fresh_steps_before_fallback = 0;
 };
 
 namespace detail {

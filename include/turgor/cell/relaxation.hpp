@@ -4,8 +4,8 @@
 /// solvers (`RelaxationSettings::solver`, docs/solver.md): `dynamic`, the time-accurate step
 /// with optional kinetic damping, or `quasi_static`, FIRE on the same step
 /// (cell/quasi_static.hpp). A quasi-static relaxation may hand a state FIRE has not settled
-/// within `fire.step_share` of `max_steps` to the dynamic solver for the rest
-/// (FireSettings::step_share; the programs do so in the fresh inflation only).
+/// within `fire.steps_before_fallback` steps to the dynamic solver for the rest
+/// (FireSettings::steps_before_fallback; the programs do so in the fresh inflation only).
 ///
 /// With `force_tolerance` > 0 (the residual criterion, the programs' choice; required by the
 /// quasi-static solver) a state is converged when, at a check, the rms force residual is below
@@ -201,7 +201,7 @@ struct RelaxationReport {
   /// in a converged state all but the last failed there.
   std::size_t rest_checks = 0;
   /// Quasi-static: the FIRE steps after which the dynamic solver took over
-  /// (FireSettings::step_share); 0 where FIRE settled the state itself (or was not used).
+  /// (FireSettings::steps_before_fallback); 0 where FIRE settled the state itself (or was not used).
   std::size_t fire_steps_before_fallback = 0;
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
@@ -254,11 +254,6 @@ inline void validate(const RelaxationSettings& s) {
     if (!is_valid_permeability_factor(s.fire.permeability_factor))
       throw ParameterError("fire.permeability_factor", s.fire.permeability_factor,
                            std::string(permeability_factor_rule));
-    if (!(s.fire.step_share > 0.0 && s.fire.step_share <= 1.0))
-      throw ParameterError("fire.step_share (share of max_steps for FIRE)", s.fire.step_share, "(0, 1]");
-    if (!(s.fire.fresh_step_share > 0.0 && s.fire.fresh_step_share <= 1.0))
-      throw ParameterError("fire.fresh_step_share (share of max_steps for FIRE in a fresh inflation)",
-                           s.fire.fresh_step_share, "(0, 1]");
     detail::require_in_half_open("fire.alpha_start", s.fire.alpha_start, 0.0, 1.0);
     detail::require_in_half_open("fire.alpha_shrink", s.fire.alpha_shrink, 0.0, 1.0);
     detail::require_in_half_open("fire.dt_shrink", s.fire.dt_shrink, 0.0, 1.0);
@@ -382,6 +377,7 @@ class QuasiStaticScope {
   s.force_tolerance = 1e-3;
   s.pressure_tolerance = 1e-3;
   s.check_interval = 50;
+  s.fire.fresh_steps_before_fallback = 200000;  // FIRE's fallback in the fresh inflation (FireSettings)
   return s;
 }
 
@@ -397,7 +393,7 @@ class QuasiStaticScope {
   s.wall_inertia = 0.0;
   s.fire.fluid_damping = 1.0;
   s.fire.permeability_factor = 1.0;
-  s.fire.step_share = s.fire.fresh_step_share;
+  s.fire.steps_before_fallback = s.fire.fresh_steps_before_fallback;
   return s;
 }
 
@@ -562,13 +558,13 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
 }  // namespace detail
 
 /// Relaxes `cell` in its current state. See the file comment for the criteria and solvers;
-/// with the quasi-static solver, FIRE takes at most FireSettings::step_share of the steps and
-/// the dynamic solver the rest (RelaxationReport::fire_steps_before_fallback).
+/// with the quasi-static solver, FIRE takes at most FireSettings::steps_before_fallback steps
+/// (0: all) and the dynamic solver the rest (RelaxationReport::fire_steps_before_fallback).
 template <class CellT>
 RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_token stop = {}) {
   detail::validate(s);
-  const auto fire_steps = static_cast<std::size_t>(std::floor(s.fire.step_share * static_cast<double>(s.max_steps)));
-  if (s.solver != RelaxationSolver::quasi_static || fire_steps >= s.max_steps || fire_steps == 0)
+  const std::size_t fire_steps = s.fire.steps_before_fallback;
+  if (s.solver != RelaxationSolver::quasi_static || fire_steps == 0 || fire_steps >= s.max_steps)
     return detail::relax_with_one_solver(cell, s, stop);
   RelaxationSettings first = s;
   first.max_steps = fire_steps;
@@ -628,8 +624,8 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
           msg << ", force residual at rest " << r.static_residuals.force << " (force_tolerance "
               << s.force_tolerance << "; " << r.rest_checks << " checks at rest)";
         if (r.fire_steps_before_fallback > 0)
-          msg << "; FIRE for " << r.fire_steps_before_fallback << " steps (fire.step_share " << s.fire.step_share
-              << "), then the dynamic solver";
+          msg << "; FIRE for " << r.fire_steps_before_fallback
+              << " steps (fire.steps_before_fallback), then the dynamic solver";
       } else {
         msg << "area drift " << r.area_drift << " (tolerance " << s.area_drift_tolerance << ")";
       }

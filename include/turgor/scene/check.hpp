@@ -120,7 +120,7 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
   r.kinetic_energy_tolerance = s.relaxation.kinetic_energy_tolerance;
   r.fire.fluid_damping = s.relaxation.fluid_damping;
   r.fire.permeability_factor = s.relaxation.permeability_factor;
-  r.fire.fresh_step_share = s.relaxation.fresh_fire_share;
+  r.fire.fresh_steps_before_fallback = static_cast<std::size_t>(s.relaxation.fresh_fire_steps);
   if (r.force_tolerance > 0.0) r.check_interval = quasi_static_settings().check_interval;
   return r;
 }

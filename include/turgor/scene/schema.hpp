@@ -132,9 +132,9 @@ struct RelaxationSection {
   /// Factor on the wall permeability while the quasi-static solver relaxes, 0 = automatic
   /// (FireSettings::permeability_factor).
   double permeability_factor = quasi_static_settings().fire.permeability_factor;
-  /// Share of max_steps FIRE may take in the fresh inflation before the dynamic solver goes on
-  /// (FireSettings::fresh_step_share).
-  double fresh_fire_share = quasi_static_settings().fire.fresh_step_share;
+  /// FIRE's steps in the fresh inflation before the dynamic solver goes on, 0 = FIRE alone
+  /// (FireSettings::fresh_steps_before_fallback).
+  std::int64_t fresh_fire_steps = static_cast<std::int64_t>(quasi_static_settings().fire.fresh_steps_before_fallback);
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
 };
 
@@ -226,11 +226,11 @@ inline constexpr std::array<Field<RelaxationSection>, 9> relaxation_fields{{
      .meaning = "quasi-static dried states only: factor on the wall permeability L_p while relaxing, 0 = "
                 "as fast as the step allows, else at least 1 (1 = the model's; docs/solver.md)",
      .scene = {"permeability_factor"}},
-    {.name = "fresh_fire_share", .member = &RelaxationSection::fresh_fire_share,
-     .range = range::half_open(0.0, 1.0),
-     .meaning = "quasi-static fresh states only: share of max_steps FIRE may take; not converged by then, the "
-                "state goes on with the dynamic solver (1 = FIRE alone; dried states use FIRE alone; docs/solver.md)",
-     .scene = {"fresh_fire_share"}},
+    {.name = "fresh_fire_steps", .member = &RelaxationSection::fresh_fire_steps,
+     .range = range::closed(0, 100000000),
+     .meaning = "quasi-static fresh states only: FIRE's steps; not converged by then, the state goes on with the "
+                "dynamic solver (0 = FIRE alone; dried states use FIRE alone; docs/solver.md)",
+     .scene = {"fresh_fire_steps"}},
 }};
 
 /// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],
