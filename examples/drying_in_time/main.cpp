@@ -110,7 +110,7 @@ struct RunState {
 void save_state(const std::filesystem::path& path, const RunState& s, const std::string& scene) {
   const auto& r = s.run;
   turgor::io::write_atomically(path, [&](std::ostream& o) {
-    o << std::setprecision(17) << "turgor drying_in_time state 5\n"
+    o << std::setprecision(17) << "turgor drying_in_time state 6\n"
       << r.time << ' ' << r.evaporated << ' ' << r.next_step << ' ' << r.transport_step << ' ' << r.split_error << ' ' << r.equilibria << ' '
       << r.relaxation_steps << ' ' << r.converged << ' ' << s.next_output << ' ' << s.last_output_x << ' '
       << s.output_index << ' ' << s.wall_seconds << ' ' << r.water.size() << ' ' << r.law.fresh_osmotic_potential
@@ -126,7 +126,7 @@ RunState load_state(const std::filesystem::path& path, std::string& scene) {
   std::ifstream in(path);
   std::string magic;
   std::getline(in, magic);
-  if (!in || magic != "turgor drying_in_time state 5")
+  if (!in || magic != "turgor drying_in_time state 6")
     throw turgor::IoError("drying_in_time: --resume: " + path.string() + " is not a drying_in_time state of this version");
   RunState s;
   auto& r = s.run;

@@ -147,7 +147,6 @@ turgor::RelaxationSettings settings_for(const Config& c, std::size_t max_steps) 
   s.kinetic_energy_tolerance *= c.tolerance_scale;
   s.check_interval = 50;
   s.dt_factor = c.dt_factor;
-  s.fire.fresh_steps_before_fallback = turgor::quasi_static_settings().fire.fresh_steps_before_fallback;
   return s;
 }
 
@@ -269,10 +268,9 @@ struct TissueRun {
 inline turgor::io::CheckpointMetadata fingerprint(const std::string& case_name, const Point& pt, std::size_t max_steps) {
   const Config& c = pt.config;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "n_w %d kernel %s dt %.17g K %.17g tol %.17g kd %d cont %d wi %.17g relax %s max_steps %zu fresh_fire_steps %zu",
+  std::snprintf(buf, sizeof buf, "n_w %d kernel %s dt %.17g K %.17g tol %.17g kd %d cont %d wi %.17g relax %s max_steps %zu",
                 c.wall_particles, c.kernel.c_str(), c.dt_factor, c.k_scale, c.tolerance_scale, c.kinetic_damping ? 1 : 0,
-                c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps,
-                settings_for(c, max_steps).fire.fresh_steps_before_fallback);
+                c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps);
   // "criterion": points judged before version 0.7 were not confirmed at rest (docs/solver.md).
   return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf},
           {"criterion", std::string(turgor::criterion_name(settings_for(c, max_steps)))}};

@@ -473,6 +473,7 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
   s.kinetic_energy_tolerance = 1e-300;  // no check can pass: both phases run to their caps
   s.kinetic_damping_interval = 10;      // used by the dynamic phase only
   s.fire.steps_before_fallback = 2500;
+  s.wall_inertia = 4.0;  // FIRE's scope makes the wall heavier; the dynamic part must not see it
   turgor::Cell shared = taut_cell();
   const auto r = turgor::relax(shared, s);
   REQUIRE(r.status == turgor::RelaxationStatus::step_cap);
@@ -490,7 +491,6 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
   rest.solver = turgor::RelaxationSolver::dynamic;
   rest.max_steps = 1500;
   const auto b = turgor::relax(by_hand, rest);
-  CHECK(a.fire_steps_before_fallback == 0);
   CHECK(shared.fluid().position == by_hand.fluid().position);
   CHECK(shared.fluid().density == by_hand.fluid().density);
   CHECK(shared.fluid().mass == by_hand.fluid().mass);
@@ -499,6 +499,8 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
   CHECK(r.time == doctest::Approx(a.time + b.time).epsilon(1e-14));
   CHECK(r.fire_resets == a.fire_resets);
   CHECK(r.static_residuals.force == b.static_residuals.force);
+  CHECK(shared.kinetic_energy() == 0.0);  // a quasi-static state ends at rest
+  CHECK(r.wall_inertia == 4.0);
   const std::string msg = turgor::outcome_message(r, s);
   CHECK(msg.find("FIRE for 2500 steps") != std::string::npos);
   CHECK(msg.find("then the dynamic solver") != std::string::npos);
@@ -511,6 +513,39 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
     CHECK(f.kinetic_damping_resets == 0);
     CHECK(f.steps == 4000);
   }
+  // A state FIRE settles within its budget is the state of FIRE alone, bit for bit.
+  turgor::RelaxationSettings settle = settings(turgor::RelaxationSolver::quasi_static);
+  turgor::Cell alone = taut_cell();
+  const auto ra = turgor::relax(alone, settle);
+  REQUIRE(ra.converged());
+  settle.fire.steps_before_fallback = ra.steps + 50;
+  turgor::Cell budgeted = taut_cell();
+  const auto rb = turgor::relax(budgeted, settle);
+  CHECK(rb.converged());
+  CHECK(rb.steps == ra.steps);
+  CHECK(rb.fire_steps_before_fallback == 0);
+  CHECK(budgeted.fluid().position == alone.fluid().position);
+  CHECK(budgeted.wall().position == alone.wall().position);
+  // Handed over before it converged, the same state converges under the dynamic solver and
+  // ends at rest; the observer counts the steps of the whole state.
+  settle.fire.steps_before_fallback = ra.steps / 2 / settle.check_interval * settle.check_interval;
+  settle.kinetic_damping_interval = 10;  // a dried state: the dynamic solver's own setting (study.hpp)
+  std::size_t last_seen = 0, cap_seen = 0;
+  settle.observer = [&](const turgor::RelaxationProgress& p) {
+    CHECK(p.steps > last_seen);
+    last_seen = p.steps;
+    cap_seen = p.max_steps;
+  };
+  turgor::Cell handed = taut_cell();
+  const auto rh = turgor::relax(handed, settle);
+  INFO("FIRE alone " << ra.steps << " steps; handed over after " << rh.fire_steps_before_fallback << ", "
+                     << rh.steps << " in all");
+  CHECK(rh.converged());
+  CHECK(rh.fire_steps_before_fallback == settle.fire.steps_before_fallback);
+  CHECK(rh.static_residuals.force < settle.force_tolerance);
+  CHECK(handed.kinetic_energy() == 0.0);
+  CHECK(last_seen == rh.steps);
+  CHECK(cap_seen == settle.max_steps);
   // The programs: FIRE alone in dried states, 200,000 FIRE steps in the fresh inflation.
   CHECK(turgor::quasi_static_settings().fire.steps_before_fallback == 0);
   CHECK(turgor::fresh_inflation_settings(turgor::quasi_static_settings()).fire.steps_before_fallback == 200000);

@@ -154,8 +154,6 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(s.relaxation.fresh_fire_steps == 12345);
   CHECK(sc::relaxation_settings(s).fire.steps_before_fallback == 0);  // dried states: FIRE alone
   CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.steps_before_fallback == 12345);
-  CHECK(sc::relaxation_settings(sc::Scene{}).fire.fresh_steps_before_fallback ==
-        turgor::quasi_static_settings().fire.fresh_steps_before_fallback);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -273,7 +271,7 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
   CHECK(contains(fd, "'relaxation.fluid_damping'"));
   CHECK(contains(fd, "[1, 1000]"));
-  for (const char* bad : {"-1", "1.5"}) {
+  for (const char* bad : {"-1", "1.5", "200000000"}) {
     const std::string fs = error_of(std::string("[relaxation]\nfresh_fire_steps = ") + bad + "\n");
     CHECK(contains(fs, "'relaxation.fresh_fire_steps'"));
   }

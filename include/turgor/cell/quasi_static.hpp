@@ -213,11 +213,11 @@ struct FireSettings {
   /// 0 here (FIRE alone), 200,000 in the programs' settings (quasi_static_settings()).
   /// FIRE can stall there: where the fluid creeps, its velocity resets (P <= 0, with the
   /// viscous drag in the power) stop the flow that would settle it. Grape's coarse fresh tissue
-  /// held a force residual of 3-6e-3 under FIRE for 400,000 steps; 150,000 FIRE steps and then
+  /// held a force residual of 4-6e-3 under FIRE over 540,000 steps; 150,000 FIRE steps and then
   /// 91,050 dynamic ones converged it. Apple's fresh states take 89,350 (coarse) and 161,850
   /// steps (96 wall particles) under FIRE, so 200,000 leaves them as they were. A dried
   /// state keeps FIRE alone: there the dynamic solver is the slower one (the coarse apple
-  /// tissue at X/X0 = 0.4 ended its 400,000 dynamic steps at a force residual of 0.34;
+  /// tissue at X/X0 = 0.4 ended its 400,000 dynamic steps at a force residual of 0.36 at rest;
   /// docs/solver.md). Relaxations to a tolerance far below the programs' 1e-3 take FIRE longer
   /// without a stall (the single cell of capacity_check: more than 400,000 steps at 1e-4), so
   /// it is a setting of the programs, not of FIRE.

@@ -205,7 +205,8 @@ struct RelaxationReport {
   std::size_t fire_steps_before_fallback = 0;
   std::size_t guard_checks = 0;  ///< guard checks made
   std::size_t dt_reductions = 0; ///< dt halvings by the kinetic-energy guard
-  double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step
+  double dt_scale = 1.0;         ///< 0.5^dt_reductions: dt relative to the requested step (after
+                                 ///< FIRE's fallback: the dynamic part's own halvings only)
   double peak_kinetic_energy = 0.0;    ///< largest KE/E_ref at a guard check
   double peak_kinetic_energy_growth = 0.0;  ///< largest KE growth between guard checks above the floor
   double peak_density_error = 0.0;     ///< largest max |rho/rho0 - 1| at a guard check
@@ -568,11 +569,17 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
     return detail::relax_with_one_solver(cell, s, stop);
   RelaxationSettings first = s;
   first.max_steps = fire_steps;
+  if (s.observer)  // the progress of the whole state: its cap is max_steps
+    first.observer = [&s](RelaxationProgress p) {
+      p.max_steps = s.max_steps;
+      s.observer(p);
+    };
   RelaxationReport a = detail::relax_with_one_solver(cell, first, stop);
   if (a.status != RelaxationStatus::step_cap) return a;
   RelaxationSettings rest = s;
   rest.solver = RelaxationSolver::dynamic;
   rest.max_steps = s.max_steps - a.steps;
+  rest.min_steps = s.min_steps > a.steps ? s.min_steps - a.steps : 0;
   if (s.observer)  // steps counted from the start of the state
     rest.observer = [&s, offset = a.steps, time = a.time](RelaxationProgress p) {
       p.steps += offset;
@@ -581,6 +588,15 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
       s.observer(p);
     };
   RelaxationReport r = detail::relax_with_one_solver(cell, rest, stop);
+  if (r.steps < rest.check_interval) {  // no check in the dynamic part: FIRE's last one stands
+    r.residuals = a.residuals;
+    r.kinetic_energy = a.kinetic_energy;
+    r.area_drift = a.area_drift;
+  }
+  // A quasi-static state ends at rest, as FIRE's do (the dynamic part's velocities are small:
+  // its criterion held KE/E_ref below kinetic_energy_tolerance where it converged).
+  cell.stop_motion();
+  cell.compute_rates();
   r.solver = RelaxationSolver::quasi_static;
   r.fire_steps_before_fallback = a.steps;
   r.steps += a.steps;
@@ -592,7 +608,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   r.permeability_factor = a.permeability_factor;
   r.rest_checks += a.rest_checks;
   r.guard_checks += a.guard_checks;
-  r.dt_reductions += a.dt_reductions;
+  r.dt_reductions += a.dt_reductions;  // dt_scale stays the dynamic part's own
   r.peak_kinetic_energy = std::max(r.peak_kinetic_energy, a.peak_kinetic_energy);
   r.peak_kinetic_energy_growth = std::max(r.peak_kinetic_energy_growth, a.peak_kinetic_energy_growth);
   r.peak_density_error = std::max(r.peak_density_error, a.peak_density_error);
