@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -150,7 +151,7 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(static_cast<double>(rr.kinetic_damping_resets)), measured(rr.wall_inertia),
                          measured(rr.min_dt * 1e9), measured(rr.permeability_factor),
                          measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks)),
-                         measured(static_cast<double>(rr.fire_steps_before_fallback))});
+                         o.loaded ? std::optional<std::uint64_t>{} : std::optional<std::uint64_t>{rr.fire_steps_before_fallback}});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
