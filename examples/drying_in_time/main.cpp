@@ -105,8 +105,9 @@ struct RunState {
   std::vector<double> fresh_area, fresh_roundness;  ///< per cell, of the relaxed fresh tissue
 };
 
-// State 5: the equilibria are confirmed at rest (version 0.7, docs/solver.md); a state 4 run,
-// judged without that, is not resumed into one.
+// State 6: a fresh inflation FIRE has not settled goes on with the dynamic solver (version 0.8);
+// state 5 confirmed the equilibria at rest (version 0.7, docs/solver.md). A run of an earlier
+// state, relaxed otherwise, is not resumed into one.
 void save_state(const std::filesystem::path& path, const RunState& s, const std::string& scene) {
   const auto& r = s.run;
   turgor::io::write_atomically(path, [&](std::ostream& o) {

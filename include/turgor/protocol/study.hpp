@@ -140,7 +140,7 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
     ++(is_fresh ? fresh_done : dried_done);
     const RelaxationReport& rr = o.report;
     // A state loaded from its checkpoint has no report: its residuals are left empty.
-    const auto measured = [&](double v) -> std::optional<double> {
+    const auto measured = [&](auto v) -> std::optional<decltype(v)> {
       if (o.loaded) return std::nullopt;
       return v;
     };
@@ -151,7 +151,7 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(static_cast<double>(rr.kinetic_damping_resets)), measured(rr.wall_inertia),
                          measured(rr.min_dt * 1e9), measured(rr.permeability_factor),
                          measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks)),
-                         o.loaded ? std::optional<std::uint64_t>{} : std::optional<std::uint64_t>{rr.fire_steps_before_fallback}});
+                         measured(static_cast<std::uint64_t>(rr.fire_steps_before_fallback))});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
