@@ -159,7 +159,7 @@ TEST_CASE("the mass projection brings each particle's pressure (or the mean) to 
   CHECK(c.total_fluid_mass() == m);
 }
 
-TEST_CASE("the residuals: the pressure balance is the drive of A.18 over P_T0, the valve's positive part") {
+TEST_CASE("the residuals: the pressure balance is the drive of A.18 over P_T0, the valve's positive part; the force's wall and fluid shares; the pressure spread") {
   turgor::Cell c = fresh_cell();
   const double p_t0 = c.parameters().turgor;
   turgor::CellState s = c.state();
@@ -176,22 +176,43 @@ TEST_CASE("the residuals: the pressure balance is the drive of A.18 over P_T0, t
   s.osmotic_potential = -0.25 * p_t0;
   c.set_state(s);
   CHECK(turgor::equilibrium_residuals(c).pressure_balance == 0.0);
-  // The force residual: rms and max of |m a| over F_ref = P_T0 Z0 L0.
-  double sum = 0.0, mx = 0.0;
+  // The force residual: rms and max of |m a| over F_ref = P_T0 Z0 L0, and its wall and fluid
+  // shares (each over all particles).
+  double sum_fluid = 0.0, sum_wall = 0.0, mx = 0.0;
   const double f_ref = p_t0 * c.parameters().height * c.numerics().segment_length;
   for (std::size_t i = 0; i < c.fluid().size(); ++i) {
     const double q = c.fluid().mass[i] * c.fluid().acceleration[i].norm() / f_ref;
-    sum += q * q;
+    sum_fluid += q * q;
     mx = std::max(mx, q);
   }
   for (const auto& a : c.wall().acceleration) {
     const double q = c.wall().mass * a.norm() / f_ref;
-    sum += q * q;
+    sum_wall += q * q;
     mx = std::max(mx, q);
   }
   const double n = static_cast<double>(c.fluid().size() + c.wall().size());
-  CHECK(turgor::equilibrium_residuals(c).force == doctest::Approx(std::sqrt(sum / n)));
-  CHECK(turgor::equilibrium_residuals(c).max_force == doctest::Approx(mx));
+  const turgor::EquilibriumResiduals r = turgor::equilibrium_residuals(c);
+  CHECK(r.force == doctest::Approx(std::sqrt((sum_fluid + sum_wall) / n)));
+  CHECK(r.max_force == doctest::Approx(mx));
+  CHECK(r.wall_force == doctest::Approx(std::sqrt(sum_wall / n)));
+  CHECK(r.fluid_force == doctest::Approx(std::sqrt(sum_fluid / n)));
+  CHECK(r.wall_force > 0.0);
+  CHECK(r.fluid_force > 0.0);
+  // The pressure spread: the rms deviation of the particles' pressures from their mean, / P_T0.
+  const auto& p = c.fluid().pressure;
+  double mean = 0.0, dev2 = 0.0;
+  for (const double v : p) mean += v / static_cast<double>(p.size());
+  for (const double v : p) dev2 += (v - mean) * (v - mean);
+  const double spread = std::sqrt(dev2 / static_cast<double>(p.size())) / p_t0;
+  CHECK(spread > 0.0);
+  CHECK(r.pressure_spread == doctest::Approx(spread));
+  // One particle's pressure raised by 10 % of P_T0: the spread grows as the formula says.
+  c.fluid().pressure[0] += 0.1 * p_t0;
+  mean += 0.1 * p_t0 / static_cast<double>(p.size());
+  dev2 = 0.0;
+  for (const double v : p) dev2 += (v - mean) * (v - mean);
+  CHECK(turgor::equilibrium_residuals(c).pressure_spread ==
+        doctest::Approx(std::sqrt(dev2 / static_cast<double>(p.size())) / p_t0));
 }
 
 TEST_CASE("quasi-static settings are refused by name") {

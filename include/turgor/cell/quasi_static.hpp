@@ -56,6 +56,17 @@ struct EquilibriumResiduals {
   double force = 0.0;             ///< rms |m a| / (|P_T0| Z0 L0) over all particles
   double max_force = 0.0;         ///< largest |m a| / (|P_T0| Z0 L0)
   double pressure_balance = 0.0;  ///< largest (P - (-Pi)) / |P_T0| where A.18 is open (valve: positive part)
+  /// Where the force residual sits: the wall's and the fluid's shares of the sum of squares,
+  /// each over the number of all particles, so that wall_force^2 + fluid_force^2 = force^2 (to
+  /// rounding)
+  /// (diagnostics; the criterion uses `force`).
+  double wall_force = 0.0;
+  double fluid_force = 0.0;
+  /// Largest over the cells of the rms deviation of the fluid particles' pressures from their
+  /// cell's mean, over |P_T0| (the pressures of the last rate evaluation; a diagnostic). A
+  /// fluid at rest in the continuum has one pressure; the continuity density (A.14) keeps the
+  /// particles' own.
+  double pressure_spread = 0.0;
 };
 
 namespace detail {
@@ -130,21 +141,32 @@ double mix_velocities(S& system, double cv, double ca) {
 template <class S>
 [[nodiscard]] EquilibriumResiduals equilibrium_residuals(const S& system) {
   EquilibriumResiduals r;
-  double sum2 = 0.0;
+  double sum2 = 0.0;  // in the order of versions before the split, so `force` is bitwise as it was
+  double sum2_fluid = 0.0, sum2_wall = 0.0;
   std::size_t n = 0;
   detail::for_each_guarded_cell(system, [&](std::size_t, const auto& c) {
     const double p_scale = detail::residual_pressure_scale(c);
     const double f_ref = p_scale * c.parameters().height * c.numerics().segment_length;
     const auto& f = c.fluid();
+    double p_sum = 0.0, p_sum2 = 0.0;
+    const bool has_pressures = f.pressure.size() == f.size();  // after a rate evaluation
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double q = f.mass[i] * f.acceleration[i].norm() / f_ref;
       sum2 += q * q;
+      sum2_fluid += q * q;
       r.max_force = std::max(r.max_force, q);
+      if (has_pressures) p_sum += f.pressure[i];
+    }
+    if (has_pressures && f.size() > 0) {
+      const double p_mean = p_sum / static_cast<double>(f.size());
+      for (std::size_t i = 0; i < f.size(); ++i) p_sum2 += (f.pressure[i] - p_mean) * (f.pressure[i] - p_mean);
+      r.pressure_spread = std::max(r.pressure_spread, std::sqrt(p_sum2 / static_cast<double>(f.size())) / p_scale);
     }
     const auto& w = c.wall();
     for (std::size_t k = 0; k < w.size(); ++k) {
       const double q = w.mass * w.acceleration[k].norm() / f_ref;
       sum2 += q * q;
+      sum2_wall += q * q;
       r.max_force = std::max(r.max_force, q);
     }
     n += f.size() + w.size();
@@ -155,7 +177,12 @@ template <class S>
       r.pressure_balance = std::max(r.pressure_balance, b);
     }
   });
-  r.force = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
+  if (n > 0) {
+    const auto nd = static_cast<double>(n);
+    r.force = std::sqrt(sum2 / nd);
+    r.wall_force = std::sqrt(sum2_wall / nd);
+    r.fluid_force = std::sqrt(sum2_fluid / nd);
+  }
   return r;
 }
 

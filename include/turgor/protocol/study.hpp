@@ -133,7 +133,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                             "max_force_residual", "pressure_balance", "kinetic_energy", "fire_resets",
                             "kinetic_damping_resets", "wall_inertia", "min_dt_ns",
                             "permeability_factor", "static_force_residual", "rest_checks",
-                            "fire_steps_before_fallback"});
+                            "fire_steps_before_fallback", "static_wall_force_residual",
+                            "static_fluid_force_residual", "static_pressure_spread"});
   protocol.on_state = [&](const std::string& what, const StateOutcome& o) {
     const bool is_fresh = what.ends_with(" fresh");
     ++result.done_states;
@@ -151,14 +152,18 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(static_cast<double>(rr.kinetic_damping_resets)), measured(rr.wall_inertia),
                          measured(rr.min_dt * 1e9), measured(rr.permeability_factor),
                          measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks)),
-                         measured(static_cast<std::uint64_t>(rr.fire_steps_before_fallback))});
+                         measured(static_cast<std::uint64_t>(rr.fire_steps_before_fallback)),
+                         measured(rr.static_residuals.wall_force), measured(rr.static_residuals.fluid_force),
+                         measured(rr.static_residuals.pressure_spread)});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
       return;
     }
-    plan.log(detail::format("    %s: %s after %zu steps, %.1f s (force residual at rest %.1e)\n", what.c_str(),
-                            std::string(name(o.status)).c_str(), o.steps, o.seconds, rr.static_residuals.force));
+    plan.log(detail::format("    %s: %s after %zu steps, %.1f s (force residual at rest %.1e: wall %.1e, fluid %.1e)\n",
+                            what.c_str(), std::string(name(o.status)).c_str(), o.steps, o.seconds,
+                            rr.static_residuals.force, rr.static_residuals.wall_force,
+                            rr.static_residuals.fluid_force));
     if (o.status == RelaxationStatus::step_cap) plan.log("    " + what + ": " + o.message + "\n");
     ++(is_fresh ? fresh_run_n : dried_run_n);
     (is_fresh ? fresh_seconds : dried_seconds) += o.seconds;
