@@ -151,7 +151,8 @@ namespace {
 // not (docs/transport.md §3: the cell's pressure stands 1/M above Young-Laplace).
 // The moment about the point `centre` of `points` (area `area` per point), with h in the
 // points' length unit.
-double lattice_moment(const std::vector<turgor::Vec2>& points, const turgor::Vec2& centre, double area, double h) {
+double lattice_moment(const std::vector<turgor::Vec2>& points, const turgor::Vec2& centre,
+                      double area, double h) {
   const QuarticKernel k;
   double m = 0.0;
   for (const turgor::Vec2& p : points) {
@@ -165,13 +166,18 @@ double lattice_moment(const std::vector<turgor::Vec2>& points, const turgor::Vec
 
 // A square lattice of unit spacing around the origin, each point displaced by up to
 // `displacement` per axis (uniformly, from `rng`); the origin stays put.
-std::vector<turgor::Vec2> square_lattice(int n, double displacement = 0.0, std::mt19937_64* rng = nullptr) {
+std::vector<turgor::Vec2> square_lattice(int n, double displacement = 0.0,
+                                         std::mt19937_64* rng = nullptr) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<turgor::Vec2> p;
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j) {
       turgor::Vec2 x(static_cast<double>(i), static_cast<double>(j));
-      if (rng != nullptr && (i != 0 || j != 0)) x += displacement * turgor::Vec2(u(*rng), u(*rng));
+      if (rng != nullptr && (i != 0 || j != 0)) {
+        const double dx = u(*rng);  // two statements: the draws' order is fixed
+        const double dy = u(*rng);
+        x += displacement * turgor::Vec2(dx, dy);
+      }
       p.push_back(x);
     }
   return p;
@@ -189,27 +195,33 @@ double hexagonal_lattice_moment(double h_over_dx) {
   std::vector<turgor::Vec2> p;
   for (int j = -n; j <= n; ++j)
     for (int i = -n; i <= n; ++i)
-      p.emplace_back(a * (static_cast<double>(i) + (j % 2 != 0 ? 0.5 : 0.0)), a * std::sqrt(3.0) / 2.0 * static_cast<double>(j));
+      p.emplace_back(a * (static_cast<double>(i) + (j % 2 != 0 ? 0.5 : 0.0)),
+                     a * std::sqrt(3.0) / 2.0 * static_cast<double>(j));
   return lattice_moment(p, turgor::Vec2::Zero(), 1.0, h_over_dx);
 }
 
 }  // namespace
 
-TEST_CASE("quartic: the kernel gradient's second moment on a square lattice, 0.9775 at h = 1.3 dx, tends to 1") {
+TEST_CASE("quartic: the kernel gradient's second moment on a lattice, 0.9775 at h = 1.3 dx, tends to 1") {
   // 0.977502 from a separate implementation of the polynomial (Python, the lattice sum written
   // out); the cell's fluid starts on this lattice at h0 = 1.3 dx (cell/setup.hpp).
   CHECK(square_lattice_moment(1.3) == doctest::Approx(0.977502).epsilon(2e-6));
-  // The continuum limit, approached with oscillations: 1.0026 at h = 3 dx, 1.0020 at 4, 1.0008 at 6.
+  // The continuum limit, approached with oscillations: 1.0026 at h = 3 dx, 1.0020 at 4, 1.0008
+  // at 6.
   CHECK(std::abs(square_lattice_moment(3.0) - 1.0) < 3e-3);
   CHECK(std::abs(square_lattice_moment(6.0) - 1.0) < 1e-3);
-  CHECK(std::abs(square_lattice_moment(6.0) - 1.0) < std::abs(square_lattice_moment(1.3) - 1.0) / 10.0);
+  const double deficit_at_1_3 = std::abs(square_lattice_moment(1.3) - 1.0);
+  CHECK(std::abs(square_lattice_moment(6.0) - 1.0) < deficit_at_1_3 / 10.0);
   // Another lattice, another moment (the separate implementation: 1.0206 at 1.3 dx).
   CHECK(hexagonal_lattice_moment(1.3) == doctest::Approx(1.0206).epsilon(1e-4));
   // A disordered square lattice keeps the square one's moment on average: every point but the
-  // centre displaced by up to 0.1 dx per axis, 200 draws: 0.9780 (the separate implementation,
-  // which displaced the centre too: 0.9771-0.9786 for 0.05-0.2 dx).
+  // centre displaced by up to 0.1 dx per axis. One draw scatters by about 0.033, so the mean of
+  // 2,000 has a standard error of about 7e-4; the bound, 3e-3, is four of them, whatever the
+  // standard library's uniform distribution draws.
   std::mt19937_64 rng(7);
+  constexpr int draws = 2000;
   double mean = 0.0;
-  for (int draw = 0; draw < 200; ++draw) mean += lattice_moment(square_lattice(5, 0.1, &rng), turgor::Vec2::Zero(), 1.0, 1.3) / 200.0;
-  CHECK(mean == doctest::Approx(0.9775).epsilon(3e-3));
+  for (int draw = 0; draw < draws; ++draw)
+    mean += lattice_moment(square_lattice(5, 0.1, &rng), turgor::Vec2::Zero(), 1.0, 1.3) / draws;
+  CHECK(std::abs(mean - 0.977502) < 3e-3);
 }

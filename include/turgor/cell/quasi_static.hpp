@@ -14,6 +14,8 @@
 ///    cell's mean gauge pressure P minus -Pi, over |P_T0|; for the one-way valve only its
 ///    positive part (a slack cell below -Pi is balanced: the valve is shut). The largest over
 ///    the cells of a tissue.
+///  - diagnostics, used by no criterion: the force residual's wall and fluid shares, and the
+///    spread of the fluid particles' pressures about their cell's mean (EquilibriumResiduals).
 ///
 /// **FIRE** (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006; the parameters of FIRE 2.0,
 /// Guenole et al., Comput. Mater. Sci. 175, 109584, 2020), on the system's own leapfrog step.
@@ -57,9 +59,8 @@ struct EquilibriumResiduals {
   double max_force = 0.0;         ///< largest |m a| / (|P_T0| Z0 L0)
   double pressure_balance = 0.0;  ///< largest (P - (-Pi)) / |P_T0| where A.18 is open (valve: positive part)
   /// Where the force residual sits: the wall's and the fluid's shares of the sum of squares,
-  /// each over the number of all particles, so that wall_force^2 + fluid_force^2 = force^2 (to
-  /// rounding)
-  /// (diagnostics; the criterion uses `force`).
+  /// each over the number of all particles, so that wall_force^2 + fluid_force^2 = force^2 to
+  /// rounding (diagnostics; the criterion uses `force`).
   double wall_force = 0.0;
   double fluid_force = 0.0;
   /// Largest over the cells of the rms deviation of the fluid particles' pressures from their
@@ -149,7 +150,9 @@ template <class S>
     const double f_ref = p_scale * c.parameters().height * c.numerics().segment_length;
     const auto& f = c.fluid();
     double p_sum = 0.0, p_sum2 = 0.0;
-    const bool has_pressures = f.pressure.size() == f.size();  // after a rate evaluation
+    // A cell holds a pressure per particle from its construction (P_amb + P_T0, then the last
+    // rate evaluation's), so this is a guard against hand-built particle sets only.
+    const bool has_pressures = f.pressure.size() == f.size();
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double q = f.mass[i] * f.acceleration[i].norm() / f_ref;
       sum2 += q * q;
@@ -159,8 +162,12 @@ template <class S>
     }
     if (has_pressures && f.size() > 0) {
       const double p_mean = p_sum / static_cast<double>(f.size());
-      for (std::size_t i = 0; i < f.size(); ++i) p_sum2 += (f.pressure[i] - p_mean) * (f.pressure[i] - p_mean);
-      r.pressure_spread = std::max(r.pressure_spread, std::sqrt(p_sum2 / static_cast<double>(f.size())) / p_scale);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const double dp = f.pressure[i] - p_mean;
+        p_sum2 += dp * dp;
+      }
+      const double spread = std::sqrt(p_sum2 / static_cast<double>(f.size())) / p_scale;
+      r.pressure_spread = std::max(r.pressure_spread, spread);
     }
     const auto& w = c.wall();
     for (std::size_t k = 0; k < w.size(); ++k) {

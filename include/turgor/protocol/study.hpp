@@ -153,14 +153,16 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(rr.min_dt * 1e9), measured(rr.permeability_factor),
                          measured(rr.static_residuals.force), measured(static_cast<double>(rr.rest_checks)),
                          measured(static_cast<std::uint64_t>(rr.fire_steps_before_fallback)),
-                         measured(rr.static_residuals.wall_force), measured(rr.static_residuals.fluid_force),
+                         measured(rr.static_residuals.wall_force),
+                         measured(rr.static_residuals.fluid_force),
                          measured(rr.static_residuals.pressure_spread)});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");
       return;
     }
-    plan.log(detail::format("    %s: %s after %zu steps, %.1f s (force residual at rest %.1e: wall %.1e, fluid %.1e)\n",
+    plan.log(detail::format("    %s: %s after %zu steps, %.1f s "
+                            "(force residual at rest %.1e: wall %.1e, fluid %.1e)\n",
                             what.c_str(), std::string(name(o.status)).c_str(), o.steps, o.seconds,
                             rr.static_residuals.force, rr.static_residuals.wall_force,
                             rr.static_residuals.fluid_force));
