@@ -144,22 +144,19 @@ TEST_CASE("quartic: dW/dr is positive between r/h = 1.8 and 2") {
 
 namespace {
 
-// M = -sum_j A F(r_j) y_j^2 over the points of a square lattice of spacing dx around a particle
-// (A = dx^2 the area per particle, F = (1/r) dW/dr): the share of a uniform pressure that the
-// symmetric SPH pressure force (A.10) carries across a line of the lattice. In the continuum it
-// is 1 (-integral of F y^2 over the plane = integral of W = 1, by parts); on the lattice it is
-// not (docs/transport.md §3: the cell's pressure stands 1/M above Young-Laplace).
-// The moment about the point `centre` of `points` (area `area` per point), with h in the
-// points' length unit.
-double lattice_moment(const std::vector<turgor::Vec2>& points, const turgor::Vec2& centre,
-                      double area, double h) {
+// M = -sum_j A F(r_j) y_j^2 over the points of a lattice around a particle at the origin
+// (A the area per point, F = (1/r) dW/dr): the share of a uniform pressure that the symmetric
+// SPH pressure force (A.10) carries across a line of the lattice. In the continuum it is 1
+// (-integral of F y^2 over the plane = integral of W = 1, by parts); on the lattice it is not
+// (docs/transport.md §3: the cell's pressure stands 1/M above Young-Laplace). The lattices
+// below have unit area per point (A = 1) and h is in their length unit.
+double lattice_moment(const std::vector<turgor::Vec2>& points, double h) {
   const QuarticKernel k;
   double m = 0.0;
-  for (const turgor::Vec2& p : points) {
-    const turgor::Vec2 d = p - centre;
+  for (const turgor::Vec2& d : points) {
     const double r = d.norm();
     if (r == 0.0 || r >= QuarticKernel::support_radius * h) continue;
-    m -= area * (k.derivative(r, h) / r) * d.y() * d.y();
+    m -= (k.derivative(r, h) / r) * d.y() * d.y();
   }
   return m;
 }
@@ -185,7 +182,7 @@ std::vector<turgor::Vec2> square_lattice(int n, double displacement = 0.0,
 
 double square_lattice_moment(double h_over_dx) {
   const int n = static_cast<int>(std::ceil(QuarticKernel::support_radius * h_over_dx)) + 1;
-  return lattice_moment(square_lattice(n), turgor::Vec2::Zero(), 1.0, h_over_dx);
+  return lattice_moment(square_lattice(n), h_over_dx);
 }
 
 // A hexagonal lattice of unit area per point (spacing a = sqrt(2/sqrt 3)).
@@ -197,7 +194,7 @@ double hexagonal_lattice_moment(double h_over_dx) {
     for (int i = -n; i <= n; ++i)
       p.emplace_back(a * (static_cast<double>(i) + (j % 2 != 0 ? 0.5 : 0.0)),
                      a * std::sqrt(3.0) / 2.0 * static_cast<double>(j));
-  return lattice_moment(p, turgor::Vec2::Zero(), 1.0, h_over_dx);
+  return lattice_moment(p, h_over_dx);
 }
 
 }  // namespace
@@ -222,6 +219,6 @@ TEST_CASE("quartic: the kernel gradient's second moment on a lattice, 0.9775 at 
   constexpr int draws = 2000;
   double mean = 0.0;
   for (int draw = 0; draw < draws; ++draw)
-    mean += lattice_moment(square_lattice(5, 0.1, &rng), turgor::Vec2::Zero(), 1.0, 1.3) / draws;
+    mean += lattice_moment(square_lattice(5, 0.1, &rng), 1.3) / draws;
   CHECK(std::abs(mean - 0.977502) < 3e-3);
 }
