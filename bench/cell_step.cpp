@@ -108,11 +108,21 @@ void cell_step_shuffled(benchmark::State& state) {
   time_steps(state, cell);
 }
 
+/// The step with the velocity-dependent share of the accelerations kept apart
+/// (BasicCell::set_split_velocity_forces, what FireSettings::power_at_rest needs), against
+/// cell_step/full at the same size.
+void cell_step_split(benchmark::State& state) {
+  auto cell = prepared_cell<turgor::DefaultCellPolicies>(static_cast<int>(state.range(0)));
+  cell.set_split_velocity_forces(true);
+  time_steps(state, cell);
+}
+
 }  // namespace
 
 BENCHMARK(cell_step_shuffled)->Name("cell_step/shuffled_fluid")->Arg(96)->Arg(192)->UseRealTime();
 BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(192)->UseRealTime();
 BENCHMARK(cell_step<turgor::DefaultCellPolicies>)->Name("cell_step/full")->Arg(96)->Arg(48)->UseRealTime();
+BENCHMARK(cell_step_split)->Name("cell_step/split_velocity_forces")->Arg(96)->UseRealTime();
 BENCHMARK(cell_step<CellListPolicies>)->Name("cell_step/cell_list")->Arg(96)->Arg(48)->UseRealTime();
 BENCHMARK(cell_step<SkinPolicies<0>>)->Name("cell_step/skin:0.00")->Arg(96)->UseRealTime();
 BENCHMARK(cell_step<SkinPolicies<5>>)->Name("cell_step/skin:0.05")->Arg(96)->UseRealTime();

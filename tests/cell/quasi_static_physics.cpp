@@ -15,6 +15,8 @@
 #include "turgor/cell/round_cell.hpp"
 #include "turgor/materials/apple.hpp"
 
+#include "../support/split_forces.hpp"
+
 namespace {
 
 constexpr int wall_particles = 48;
@@ -482,6 +484,99 @@ TEST_CASE("the check at rest measures a moving state at rest") {
   stopped.stop_motion();
   stopped.compute_rates();
   CHECK(turgor::equilibrium_residuals(stopped).force == rest.force);
+}
+
+// BasicCell::set_split_velocity_forces: the viscosity's and the dashpots' share of the
+// accelerations, kept apart in the same rate evaluation, is what stopping the cell removes.
+TEST_CASE("the velocity-dependent share of the accelerations: a minus it is the acceleration at rest") {
+  turgor::Cell c = fresh_cell();
+  turgor::prepare_dried_state(c, 0.8, turgor::WaterContentDrying{});
+  for (int n = 0; n < 200; ++n) c.step(0.5 * c.time_step_limits().stable());
+  REQUIRE(c.kinetic_energy() > 0.0);
+  const auto r = turgor::test::compare_split(c);
+  MESSAGE("split: at rest " << r.at_rest_error << ", total " << r.total_error << ", velocity share "
+                            << r.velocity_share << " of the largest acceleration at rest");
+  CHECK(r.sizes_match);
+  CHECK(r.plain_empty);
+  CHECK(r.velocity_share > 1e-6);  // the moving cell has a viscous and a dashpot share
+  // a minus its share differs from the stopped cell's a by rounding only (measured 4e-15 of
+  // the largest; both subtract nearly equal sums). The split groups the pair sum as static
+  // terms + velocity terms, which for the default list (the viscosity is its last momentum
+  // term) is the order without it, so a itself comes out bit for bit.
+  CHECK(r.at_rest_error < 1e-12);
+  CHECK(r.total_error == 0.0);
+  // FIRE's sums (FireSettings::power_at_rest) from the split: P and sum m a^2 of the stopped
+  // cell's accelerations with the moving cell's velocities, and P as stepped below it by the
+  // dissipated power (the viscosity and the dashpots only take energy out).
+  turgor::Cell split = c;
+  split.set_split_velocity_forces(true);
+  split.compute_rates();
+  turgor::Cell stopped = c;
+  stopped.stop_motion();
+  stopped.compute_rates();
+  double power = 0.0, aa = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < c.fluid().size(); ++i) {
+    const double m = c.fluid().mass[i];
+    power += m * split.fluid().velocity[i].dot(stopped.fluid().acceleration[i]);
+    aa += m * stopped.fluid().acceleration[i].squaredNorm();
+    scale += m * split.fluid().velocity[i].norm() * stopped.fluid().acceleration[i].norm();
+  }
+  for (std::size_t k = 0; k < c.wall().size(); ++k) {
+    const double m = c.wall().mass;
+    power += m * split.wall().velocity[k].dot(stopped.wall().acceleration[k]);
+    aa += m * stopped.wall().acceleration[k].squaredNorm();
+    scale += m * split.wall().velocity[k].norm() * stopped.wall().acceleration[k].norm();
+  }
+  const auto at_rest = turgor::detail::motion_sums(split, true);
+  const auto as_stepped = turgor::detail::motion_sums(split, false);
+  CHECK(std::abs(at_rest.power - power) <= 1e-12 * scale);
+  CHECK(at_rest.aa == doctest::Approx(aa).epsilon(1e-12));
+  CHECK(as_stepped.power < at_rest.power - 1e-3 * scale);
+  CHECK(turgor::detail::motion_sums(c, true).power == turgor::detail::motion_sums(c, false).power);  // no split kept
+  // Off again, the arrays go.
+  c.set_split_velocity_forces(true);
+  c.compute_rates();
+  CHECK(c.fluid().velocity_acceleration.size() == c.fluid().size());
+  c.set_split_velocity_forces(false);
+  CHECK(c.fluid().velocity_acceleration.empty());
+  CHECK(c.wall().velocity_acceleration.empty());
+}
+
+// FireSettings::power_at_rest: FIRE steers by the forces at rest; the equilibrium is the same
+// (the dynamics' yardstick of the taut state above, 1e-3 in A/A0), and the scope leaves the cell
+// without the split.
+TEST_CASE("FIRE's power from the forces at rest: the same equilibrium; the split is undone") {
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  turgor::Cell as_stepped = taut_cell();
+  const auto ra = turgor::relax(as_stepped, s);
+  s.fire.power_at_rest = true;
+  turgor::Cell at_rest = taut_cell();
+  std::size_t checks = 0, kept = 0;  // the split is kept while FIRE relaxes with its power at rest
+  s.observer = [&](const turgor::RelaxationProgress&) {
+    ++checks;
+    if (at_rest.fluid().velocity_acceleration.size() == at_rest.fluid().size() &&
+        at_rest.wall().velocity_acceleration.size() == at_rest.wall().size())
+      ++kept;
+  };
+  const auto rb = turgor::relax(at_rest, s);
+  CHECK(checks > 0);
+  CHECK(kept == checks);
+  REQUIRE(ra.converged());
+  REQUIRE(rb.converged());
+  MESSAGE("taut cell: " << ra.steps << " steps as stepped, " << rb.steps << " from the forces at rest; A/A0 "
+                        << area_ratio(as_stepped) << " / " << area_ratio(at_rest));
+  CHECK(std::abs(area_ratio(at_rest) - area_ratio(as_stepped)) < 1e-3);
+  CHECK(std::abs(at_rest.mean_pressure() - as_stepped.mean_pressure()) < 1.5e-2 * at_rest.parameters().turgor);
+  CHECK(rb.static_residuals.force < s.force_tolerance);
+  CHECK_FALSE(at_rest.split_velocity_forces());
+  CHECK(at_rest.fluid().velocity_acceleration.empty());
+  // An option: off in the library's and the programs' settings, and a fresh inflation turns it
+  // off where a caller set it.
+  CHECK_FALSE(turgor::FireSettings{}.power_at_rest);
+  CHECK_FALSE(turgor::quasi_static_settings().fire.power_at_rest);
+  turgor::RelaxationSettings on = turgor::quasi_static_settings();
+  on.fire.power_at_rest = true;
+  CHECK_FALSE(turgor::fresh_inflation_settings(on).fire.power_at_rest);
 }
 
 // FireSettings::steps_before_fallback: a state FIRE has not settled within that many steps goes

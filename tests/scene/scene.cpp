@@ -127,6 +127,7 @@ area_drift_tolerance = 3e-5
 fluid_damping = 5
 permeability_factor = 0
 fresh_fire_steps = 12345
+fire_power_at_rest = true
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -154,6 +155,10 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(s.relaxation.fresh_fire_steps == 12345);
   CHECK(sc::relaxation_settings(s).fire.steps_before_fallback == 0);  // dried states: FIRE alone
   CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.steps_before_fallback == 12345);
+  CHECK(s.relaxation.fire_power_at_rest);
+  CHECK(sc::relaxation_settings(s).fire.power_at_rest);
+  CHECK_FALSE(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.power_at_rest);
+  CHECK_FALSE(sc::relaxation_settings(sc::Scene{}).fire.power_at_rest);  // off by default
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);

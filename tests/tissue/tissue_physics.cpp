@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "../support/approx.hpp"
+#include "../support/split_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,30 @@ TEST_CASE("a 3-cell tissue relaxes fresh with its pectin bonds intact and no int
     CHECK(tissue.cell(c).escaped_fluid_count() == 0);
     CHECK(tissue.cell(c).mean_pressure() == turgor::test::approx(p.turgor).epsilon(0.02));
   }
+}
+
+// Tissue::set_split_velocity_forces: the pectin dashpots' share joins the cells' own.
+TEST_CASE("a moving tissue: the accelerations minus their velocity-dependent share are those at rest") {
+  const turgor::CellParameters p = turgor::materials::apple(24);
+  const turgor::TissueParameters tp{};
+  turgor::Tissue tissue(p, layout_of({{0, 0}, {0, 1}, {1, 0}}, p, tp), tp);
+  for (int n = 0; n < 300; ++n) tissue.step(0.5 * tissue.time_step_limits().stable());
+  REQUIRE(tissue.kinetic_energy() > 0.0);
+  const auto r = turgor::test::compare_split(tissue);
+  MESSAGE("tissue split: at rest " << r.at_rest_error << ", total " << r.total_error << ", velocity share "
+                                   << r.velocity_share);
+  CHECK(r.sizes_match);
+  CHECK(r.plain_empty);
+  CHECK(r.velocity_share > 1e-6);
+  CHECK(r.at_rest_error < 1e-12);  // rounding only, as for one cell (cell/quasi_static_physics.cpp)
+  CHECK(r.total_error == 0.0);
+  // The tissue's own share alone, with the cells' dashpots and viscosity off: a pectin
+  // dashpot's force left out of the split would show here as an error of its size.
+  turgor::Tissue no_cell_damping = tissue;
+  for (std::size_t c = 0; c < no_cell_damping.size(); ++c) no_cell_damping.cell(c).set_dissipation(0.0);
+  const auto rp = turgor::test::compare_split(no_cell_damping);
+  CHECK(rp.velocity_share > 1e-6);  // the pectin dashpots alone
+  CHECK(rp.at_rest_error < 1e-12);
 }
 
 TEST_CASE("7-cell tissue dried to X/X0 = 0.3: the centre cell keeps more area when case hardened") {

@@ -212,6 +212,23 @@ class BasicCell {
   }
   [[nodiscard]] double permeability_factor() const noexcept { return permeability_factor_; }
 
+  /// From the next rate evaluation on, keeps the velocity-dependent forces' share of the
+  /// accelerations apart as well (FluidParticles and WallParticles::velocity_acceleration:
+  /// the viscosity, A.11, and the wall dashpots, A.4; a tissue adds its pectin dashpots), so
+  /// that acceleration minus it is the acceleration at rest at the same positions and
+  /// densities, without a second rate evaluation. The accelerations themselves are unchanged
+  /// but for rounding. Off (the default), the arrays are empty. The quasi-static solver turns
+  /// it on while it relaxes with FireSettings::power_at_rest. Not part of a checkpoint.
+  void set_split_velocity_forces(bool on) {
+    split_velocity_forces_ = on;
+    if (!on) {
+      fluid_.velocity_acceleration.clear();
+      wall_.velocity_acceleration.clear();
+      velocity_force_wall_.clear();
+    }
+  }
+  [[nodiscard]] bool split_velocity_forces() const noexcept { return split_velocity_forces_; }
+
   /// Records the current (relaxed fresh) state as the reference of every later state.
   void set_fresh_reference() {
     const std::size_t nw = wall_.size();
@@ -405,6 +422,7 @@ class BasicCell {
   Neighbors neighbors_{};
   std::vector<Vec2> points_;      // fluid, wall, virtual: the neighbour-search input
   std::vector<Vec2> force_wall_;  // scratch: forces on wall particles [N]
+  std::vector<Vec2> velocity_force_wall_;  // scratch: their velocity-dependent share (split)
   std::vector<double> pressure_term_, inverse_density_;  // scratch: P/rho^2, 1/rho per fluid particle
   std::vector<Vec2> stored_fluid_acceleration_, stored_wall_acceleration_;  // PredictorLeapfrog
   std::vector<double> stored_density_rate_, stored_mass_rate_;
@@ -412,6 +430,7 @@ class BasicCell {
   double dissipation_ = 1.0;
   double fluid_damping_ = 1.0;
   double permeability_factor_ = 1.0;
+  bool split_velocity_forces_ = false;
   double initial_diameter_ = 0.0;
   double height_ = 0.0;
   double previous_height_ = 0.0;

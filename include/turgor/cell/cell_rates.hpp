@@ -47,6 +47,12 @@ void BasicCell<Policies>::compute_rates() {
     wall_.virtual_position[k] = 0.5 * (wall_.position[k] + wall_.position[(k + 1) % nw]);
     force_wall_[k].setZero();
   }
+  const bool split = split_velocity_forces_;  // set_split_velocity_forces
+  if (split) {
+    fluid_.velocity_acceleration.assign(nf, Vec2::Zero());
+    wall_.velocity_acceleration.assign(nw, Vec2::Zero());
+    velocity_force_wall_.assign(nw, Vec2::Zero());
+  }
 
   // The terms of this evaluation, and one search over fluid, wall and virtual particles.
   const CellTermContext ctx = term_context(perimeter, area);
@@ -63,14 +69,18 @@ void BasicCell<Policies>::compute_rates() {
   neighbors_.build(points, cutoff);
   detail::cell_pair_pass<Kernel>(neighbors_, points, static_cast<int>(nf), static_cast<int>(nw), h_,
                                  fluid_.mass.data(), fluid_.velocity.data(), fluid_pair, fluid_wall, wall_pair,
-                                 {fluid_.acceleration.data(), fluid_.density_rate.data(), force_wall_});
+                                 {fluid_.acceleration.data(), fluid_.density_rate.data(), force_wall_,
+                                  split ? fluid_.velocity_acceleration.data() : nullptr});
 
   // Bonded wall terms (A.2, A.8, A.4) and vertex terms (A.7); A.1 sums them per wall particle.
   const std::span<const Vec2> wx(wall_.position);
   detail::wall_bond_pass(wx, std::span<const Vec2>(wall_.velocity),
-                         make_terms<typename Policies::bond_terms>(ctx), force_wall_);
+                         make_terms<typename Policies::bond_terms>(ctx), force_wall_,
+                         split ? &velocity_force_wall_ : nullptr);
   detail::wall_vertex_pass(wx, make_terms<typename Policies::vertex_terms>(ctx), force_wall_);
   for (std::size_t k = 0; k < nw; ++k) wall_.acceleration[k] = force_wall_[k] / wall_.mass;
+  if (split)
+    for (std::size_t k = 0; k < nw; ++k) wall_.velocity_acceleration[k] = velocity_force_wall_[k] / wall_.mass;
 
   // Per-particle rates: mass transfer (A.18) and the density rate (A.14).
   const auto particle = make_terms<typename Policies::particle_terms>(ctx);

@@ -25,6 +25,10 @@
 ///    such steps in a row dt grows by f_inc up to dt_max and alpha shrinks by f_alpha;
 ///  - P <= 0 (the system climbs): every velocity is zeroed, dt shrinks by f_dec (not below
 ///    dt_min) and alpha returns to alpha_start.
+/// With FireSettings::power_at_rest, P and the |a| of the mixing are those of the forces at
+/// rest (a minus its velocity-dependent share, kept apart by the rate evaluation; the mixing
+/// still turns v toward the step's own a): the equilibrium is judged at rest, and the viscous
+/// drag of a settling creep would otherwise count as the system climbing.
 /// **Two-way mass transfer as an equilibrium condition.** A.18 with the model's L_p moves
 /// water on the time scale of the whole cell's compliance (the fresh inflation took 56,700
 /// explicit steps at 48 wall particles), and its explicit rate cannot be raised past the
@@ -48,7 +52,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
+#include "turgor/core/types.hpp"
 #include "turgor/protocol/guards.hpp"
 
 namespace turgor {
@@ -87,24 +93,35 @@ struct MotionSums {
   double max_a_over_l = 0.0;  ///< largest |a| / L0 [1/s^2]
 };
 
+/// Particle i's `a`, or with `at_rest` and a kept split (BasicCell::set_split_velocity_forces)
+/// `a` minus its velocity-dependent share: its acceleration at rest.
+[[nodiscard]] inline Vec2 steering_acceleration(const std::vector<Vec2>& a, const std::vector<Vec2>& a_v,
+                                                std::size_t i, bool at_rest) {
+  return at_rest && a_v.size() == a.size() ? Vec2(a[i] - a_v[i]) : a[i];
+}
+
+/// With `at_rest`, power and aa are those of the forces at rest (FireSettings::power_at_rest);
+/// max_a_over_l is always from the accelerations the step uses.
 template <class S>
-[[nodiscard]] MotionSums motion_sums(const S& system) {
+[[nodiscard]] MotionSums motion_sums(const S& system, bool at_rest = false) {
   MotionSums s;
   for_each_guarded_cell(system, [&](std::size_t, const auto& c) {
     double v2 = 0.0, a2 = 0.0;
     const auto& f = c.fluid();
     for (std::size_t i = 0; i < f.size(); ++i) {
-      s.power += f.mass[i] * f.velocity[i].dot(f.acceleration[i]);
+      const Vec2 a = steering_acceleration(f.acceleration, f.velocity_acceleration, i, at_rest);
+      s.power += f.mass[i] * f.velocity[i].dot(a);
       s.vv += f.mass[i] * f.velocity[i].squaredNorm();
-      s.aa += f.mass[i] * f.acceleration[i].squaredNorm();
+      s.aa += f.mass[i] * a.squaredNorm();
       v2 = std::max(v2, f.velocity[i].squaredNorm());
       a2 = std::max(a2, f.acceleration[i].squaredNorm());
     }
     const auto& w = c.wall();
     for (std::size_t k = 0; k < w.size(); ++k) {
-      s.power += w.mass * w.velocity[k].dot(w.acceleration[k]);
+      const Vec2 a = steering_acceleration(w.acceleration, w.velocity_acceleration, k, at_rest);
+      s.power += w.mass * w.velocity[k].dot(a);
       s.vv += w.mass * w.velocity[k].squaredNorm();
-      s.aa += w.mass * w.acceleration[k].squaredNorm();
+      s.aa += w.mass * a.squaredNorm();
       v2 = std::max(v2, w.velocity[k].squaredNorm());
       a2 = std::max(a2, w.acceleration[k].squaredNorm());
     }
@@ -256,6 +273,23 @@ struct FireSettings {
   /// without a stall (the single cell of capacity_check: more than 400,000 steps at 1e-4), so
   /// it is a setting of the programs, not of FIRE.
   std::size_t fresh_steps_before_fallback = 0;
+  /// FIRE's power P, and the |a| that scales its velocity mixing, from the forces at rest (the
+  /// accelerations without their velocity-dependent share: viscosity, wall and pectin
+  /// dashpots), not from the accelerations the step uses; the mixing still turns v toward the
+  /// step's a (toward the forces at rest as well, the coarse apple study's first three dried
+  /// states took 1.65 times the steps of this: docs/solver.md), so the kick is
+  /// alpha |v| |a| / |a_rest|, which only the move cap (max_move) bounds where the drag is most
+  /// of a. The criterion is judged at rest
+  /// (RelaxationSettings::confirm_at_rest), and in a creeping fluid the viscous drag is part
+  /// of P, so FIRE zeroes the velocities of a flow that may still be settling. The split
+  /// costs no second rate evaluation (BasicCell::set_split_velocity_forces), but it costs
+  /// 12 % more per step (bench cell_step/split_velocity_forces). An option, off by default
+  /// (FireSettings{}, quasi_static_settings()): on, the dried states of the coarse apple and
+  /// grape studies took 10 % and 14 % fewer steps, apple's at tissue means within 3.1e-4 in
+  /// A/A0, so about as long in wall time (docs/solver.md). fresh_inflation_settings() turns it
+  /// off: with the power of a copy at rest grape's coarse fresh tissue did not converge in
+  /// 200,000 steps. It needs the split (QuasiStaticScope turns it on); without it P is the step's.
+  bool power_at_rest = false;
 };
 
 namespace detail {
@@ -302,7 +336,7 @@ class Fire {
   double before_step(S& system, double dt_stable) {
     if (scale_ <= 0.0) scale_ = s_.dt_start;
     just_reset_ = false;
-    const MotionSums m = motion_sums(system);
+    const MotionSums m = motion_sums(system, s_.power_at_rest);
     double max_v = m.max_v_over_l;  // after the update below
     if (m.vv > 0.0) {
       if (m.power > 0.0) {

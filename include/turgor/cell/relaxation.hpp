@@ -287,15 +287,18 @@ namespace detail {
 /// The quasi-static solver's changes to a system while it relaxes, undone by restore() or the
 /// destructor: every wall particle's mass times `inertia` (gamma follows the mass,
 /// set_wall_mass), every velocity-dependent force times `dissipation` (set_dissipation) and
-/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping). None enters the
+/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping), the wall
+/// permeability times `permeability_factor` (set_permeability_factor), and with
+/// `split_velocity_forces` the velocity-dependent share of the accelerations kept apart
+/// (set_split_velocity_forces, for FireSettings::power_at_rest). None enters the
 /// forces at rest, but the continuity density carries the path they shape (docs/solver.md:
 /// fluid damping moved potato's A/A0 by up to 4.7e-3).
 template <class S>
 class QuasiStaticScope {
  public:
   QuasiStaticScope(S& system, double inertia, double dissipation, double fluid_damping = 1.0,
-                   double permeability_factor = 1.0)
-      : system_(system) {
+                   double permeability_factor = 1.0, bool split_velocity_forces = false)
+      : system_(system), split_(split_velocity_forces) {
     previous_dissipation_ = system_.dissipation();
     for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
       masses_.push_back(c.wall().mass);
@@ -306,6 +309,8 @@ class QuasiStaticScope {
     if (inertia != 1.0)
       for_each_guarded_cell(system_, [&](std::size_t i, auto& c) { c.set_wall_mass(masses_[i] * inertia); });
     system_.set_dissipation(dissipation);
+    previous_split_ = system_.split_velocity_forces();
+    if (split_) system_.set_split_velocity_forces(true);
     for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
       c.set_fluid_damping(fluid_damping);
       c.set_permeability_factor(permeability_factor > 0.0 ? permeability_factor : 1.0);
@@ -339,6 +344,7 @@ class QuasiStaticScope {
   void restore() {
     if (!active_) return;
     system_.set_dissipation(previous_dissipation_);
+    if (split_) system_.set_split_velocity_forces(previous_split_);
     for_each_guarded_cell(system_, [&](std::size_t i, auto& c) {
       c.set_wall_mass(masses_[i]);
       c.set_fluid_damping(fluid_damping_[i]);
@@ -353,6 +359,8 @@ class QuasiStaticScope {
   std::vector<double> fluid_damping_;
   std::vector<double> permeability_factor_;
   double previous_dissipation_ = 1.0;
+  bool split_ = false;
+  bool previous_split_ = false;
   bool active_ = false;
 };
 
@@ -395,6 +403,7 @@ class QuasiStaticScope {
   s.fire.fluid_damping = 1.0;
   s.fire.permeability_factor = 1.0;
   s.fire.steps_before_fallback = s.fire.fresh_steps_before_fallback;
+  s.fire.power_at_rest = false;
   return s;
 }
 
@@ -410,7 +419,8 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
-    scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping, s.fire.permeability_factor);
+    scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping, s.fire.permeability_factor,
+                  s.fire.power_at_rest);
     r.permeability_factor = scope->max_permeability_factor_in_use();
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
     cell.compute_rates();  // the accelerations with the scope's masses and dissipation

@@ -3,7 +3,8 @@
 /// The loop layer, part 3: the terms between the cells of a tissue (internal).
 ///
 /// Tissue bonds (A.21): the bond evaluation of wall_loops.hpp on each pectin bond, with
-/// d = x_b - x_a, the force on a and its opposite on b, applied as accelerations.
+/// d = x_b - x_a, the force on a and its opposite on b, applied as accelerations (and their
+/// velocity-dependent share to the cells' velocity_acceleration, where the cells keep it).
 /// Cell contact (A.22): one search over every cell's wall particles with cutoff g max(scale) +
 /// the longest segment finds each particle within reach of a segment through the pair
 /// (particle, segment start); the term's force acts on the particle and its reaction at the
@@ -35,6 +36,14 @@ void tissue_bond_pass(std::vector<Cell>& cells, std::span<const PectinBond> bond
       const Vec2 f = bond_force(terms, k, d, len, wa.velocity[pa] - wb.velocity[pb]);  // on a
       wa.acceleration[pa] += f / wa.mass;
       wb.acceleration[pb] -= f / wb.mass;
+      if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
+        // The cells keep the velocity-dependent share apart (BasicCell::set_split_velocity_forces).
+        if (!wa.velocity_acceleration.empty() && !wb.velocity_acceleration.empty()) {
+          const Vec2 fv = bond_velocity_force(terms, k, wa.velocity[pa] - wb.velocity[pb]);
+          wa.velocity_acceleration[pa] += fv / wa.mass;
+          wb.velocity_acceleration[pb] -= fv / wb.mass;
+        }
+      }
     }
   }
 }

@@ -40,10 +40,23 @@ template <class BondTerms>
   return f;
 }
 
-/// Adds the bond terms' forces of every segment of the closed chain to `force`.
+/// The velocity terms' share of bond_force (zero at rest): v = v_first - v_second.
+template <class BondTerms>
+[[nodiscard]] inline Vec2 bond_velocity_force(const BondTerms& terms, std::size_t k, const Vec2& v) {
+  Vec2 f = Vec2::Zero();
+  if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
+    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
+      if constexpr (VelocityBondTerm<std::remove_cvref_t<decltype(t)>>) f += t.force(v, k);
+    });
+  }
+  return f;
+}
+
+/// Adds the bond terms' forces of every segment of the closed chain to `force`, and where
+/// `velocity_force` is given, the velocity terms' share of them to it as well.
 template <class BondTerms>
 void wall_bond_pass(std::span<const Vec2> x, std::span<const Vec2> v, const BondTerms& terms,
-                    std::vector<Vec2>& force) {
+                    std::vector<Vec2>& force, std::vector<Vec2>* velocity_force = nullptr) {
   if constexpr (std::tuple_size_v<BondTerms> > 0) {
     const std::size_t n = x.size();
     for (std::size_t k = 0; k < n; ++k) {
@@ -53,6 +66,13 @@ void wall_bond_pass(std::span<const Vec2> x, std::span<const Vec2> v, const Bond
       const Vec2 f = bond_force(terms, k, d, len, v[k] - v[j]);
       force[k] += f;
       force[j] -= f;
+      if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
+        if (velocity_force != nullptr) {
+          const Vec2 fv = bond_velocity_force(terms, k, v[k] - v[j]);
+          (*velocity_force)[k] += fv;
+          (*velocity_force)[j] -= fv;
+        }
+      }
     }
   }
 }

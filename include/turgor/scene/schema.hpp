@@ -135,6 +135,8 @@ struct RelaxationSection {
   /// FIRE's steps in the fresh inflation before the dynamic solver goes on, 0 = FIRE alone
   /// (FireSettings::fresh_steps_before_fallback).
   std::int64_t fresh_fire_steps = static_cast<std::int64_t>(quasi_static_settings().fire.fresh_steps_before_fallback);
+  /// FIRE steers by the forces at rest in dried states (FireSettings::power_at_rest; off).
+  bool fire_power_at_rest = quasi_static_settings().fire.power_at_rest;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
 };
 
@@ -194,7 +196,7 @@ inline constexpr std::array<Field<Scene>, 2> scene_fields{{
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
-inline constexpr std::array<Field<RelaxationSection>, 9> relaxation_fields{{
+inline constexpr std::array<Field<RelaxationSection>, 10> relaxation_fields{{
     {.name = "max_steps", .member = &RelaxationSection::max_steps,
      .range = range::closed(1, 100000000), .meaning = "step cap per state",
      .scene = {"max_steps"}},
@@ -231,6 +233,10 @@ inline constexpr std::array<Field<RelaxationSection>, 9> relaxation_fields{{
      .meaning = "quasi-static fresh states only: FIRE's steps; not converged by then, the state goes on with the "
                 "dynamic solver (0 = FIRE alone; dried states use FIRE alone; docs/solver.md)",
      .scene = {"fresh_fire_steps"}},
+    {.name = "fire_power_at_rest", .member = &RelaxationSection::fire_power_at_rest,
+     .meaning = "quasi-static dried states only: FIRE's power and the scale of its velocity mixing from the forces at rest, without "
+                "the viscosity and the dashpots (fresh states: as stepped; docs/solver.md)",
+     .scene = {"fire_power_at_rest"}},
 }};
 
 /// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],

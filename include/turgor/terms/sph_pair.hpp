@@ -8,7 +8,11 @@
 /// returns the pair's acceleration factor: a_i += m_j value and a_j -= m_i value, so momentum
 /// is conserved. A *continuity* term returns the rate of the 2-D density: d rho*_i/dt +=
 /// m_j value and d rho*_j/dt += m_i value. A *density-exchange* term returns both particles'
-/// density rates itself (DensityExchange).
+/// density rates itself (DensityExchange). A momentum term whose value depends on the
+/// velocities (the viscosity, A.11) says so with `static constexpr bool velocity_dependent =
+/// true;`: the loop can then keep its share of the accelerations apart, which is what the
+/// forces at rest are without it (FireSettings::power_at_rest). A velocity-dependent term that
+/// does not say so is counted among the forces at rest.
 #include <concepts>
 #include <cstddef>
 #include <type_traits>
@@ -50,6 +54,15 @@ concept DensityExchangePairTerm = TermOn<T, acts_on::FluidPair> && requires(cons
 
 template <class T>
 struct IsMomentumPairTerm : std::bool_constant<MomentumPairTerm<T>> {};
+/// Whether a term declares `velocity_dependent = true` (file comment).
+template <class T>
+concept DeclaresVelocityDependence = requires { T::velocity_dependent; } && T::velocity_dependent;
+
+/// The momentum terms that depend on the velocities, and those that do not (forces at rest).
+template <class T>
+struct IsVelocityMomentumPairTerm : std::bool_constant<MomentumPairTerm<T> && DeclaresVelocityDependence<T>> {};
+template <class T>
+struct IsStaticMomentumPairTerm : std::bool_constant<MomentumPairTerm<T> && !DeclaresVelocityDependence<T>> {};
 template <class T>
 struct IsContinuityPairTerm : std::bool_constant<ContinuityPairTerm<T>> {};
 template <class T>

@@ -14,6 +14,7 @@ namespace turgor {
 
 struct Viscosity {
   using acts_on = acts_on::FluidPair;
+  static constexpr bool velocity_dependent = true;  ///< zero at rest (terms/sph_pair.hpp)
   const double* inverse_density;  ///< 1/rho per fluid particle
   double mu_sum_over_height;      ///< (mu_i + mu_j) / Z = 2 mu / Z [Pa s/m]
   bool active;                    ///< mu > 0

@@ -125,6 +125,14 @@ class BasicTissue {
     for (CellType& c : cells_) c.set_dissipation(factor);
   }
   [[nodiscard]] double dissipation() const noexcept { return dissipation_; }
+  /// Keeps the velocity-dependent forces' share of every cell's accelerations apart, the
+  /// pectin dashpots' included (BasicCell::set_split_velocity_forces).
+  void set_split_velocity_forces(bool on) {
+    for (CellType& c : cells_) c.set_split_velocity_forces(on);
+  }
+  [[nodiscard]] bool split_velocity_forces() const noexcept {
+    return !cells_.empty() && cells_.front().split_velocity_forces();
+  }
   /// Current length of every pectin bond [m], in bond order.
   [[nodiscard]] std::vector<double> bond_lengths() const {
     std::vector<double> l;
