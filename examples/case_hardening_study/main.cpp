@@ -33,6 +33,7 @@ struct Options {  // the command line; the effective values are read back from t
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
   double fluid_damping = turgor::quasi_static_settings().fire.fluid_damping;
   double permeability_factor = turgor::quasi_static_settings().fire.permeability_factor;
+  double force_tolerance = turgor::quasi_static_settings().force_tolerance;
   bool figures = true, resume = false;
 };
 
@@ -112,6 +113,11 @@ int main(int argc, char** argv) {
                  "steps between kinetic-damping samples in the dried states (0 = off)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))->capture_default_str();
   o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
+  auto* o_tol = app.add_option("--force-tolerance", opt.force_tolerance,
+                               "force residual at rest that counts as converged, rms |m a| / (P_T0 Z0 L0) "
+                               "(3e-3: the coarse apple study in 4.1x fewer steps, its means within 1e-3 "
+                               "in A/A0 but 0.5-1.3 more folds per cell: docs/solver.md)")
+      ->check(CLI::Range(1e-6, 1e-1))->capture_default_str();
   auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
                               "factor on the fluid's viscosity while the quasi-static solver relaxes a dried "
                               "state (1 = the model's; judged at rest it mostly costs steps instead of saving them: docs/solver.md)")
@@ -155,6 +161,7 @@ int main(int argc, char** argv) {
     if (o_relax->count()) scene.relaxation.solver = *sc::solver_from_name(opt.relaxation);
     if (o_steps->count()) scene.relaxation.max_steps = static_cast<std::int64_t>(opt.max_steps);
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
+    if (o_tol->count()) scene.relaxation.force_tolerance = opt.force_tolerance;
     if (o_fd->count()) scene.relaxation.fluid_damping = opt.fluid_damping;
     if (o_pf->count())  // -0 is 0, with one spelling in the scene and the resume fingerprint
       scene.relaxation.permeability_factor = opt.permeability_factor == 0.0 ? 0.0 : opt.permeability_factor;

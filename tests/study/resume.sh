@@ -140,4 +140,17 @@ for bad in 0.5 2000 x; do
     fail "--permeability-factor $bad: refusal does not state the rule: $(cat "$work/pf.log")"
   [ ! -e "$work/pf" ] || fail "--permeability-factor $bad left $work/pf behind"
 done
+# --force-tolerance reaches the effective scene; outside [1e-6, 0.1] it is refused, nothing written.
+"$exe" "${args[@]}" --force-tolerance 3e-3 --print-scene > "$work/tol.toml"
+grep -q "^force_tolerance = 0.003 " "$work/tol.toml" ||
+  fail "--force-tolerance 3e-3 is not the scene's: $(grep force_tolerance "$work/tol.toml")"
+for bad in 0 0.5 x; do
+  set +e
+  "$exe" "${args[@]}" --force-tolerance "$bad" --out "$work/tol" 2> "$work/tol.log"
+  rc=$?
+  set -e
+  [ "$rc" -ne 0 ] || fail "--force-tolerance $bad was accepted"
+  grep -q -- "--force-tolerance" "$work/tol.log" || fail "--force-tolerance $bad: refusal does not name it"
+  [ ! -e "$work/tol" ] || fail "--force-tolerance $bad left $work/tol behind"
+done
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"
