@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))->capture_default_str();
   o_kd->description("steps between kinetic-damping samples in the dried states of --relaxation dynamic (0 = off)");
   auto* o_tol = app.add_option("--force-tolerance", opt.force_tolerance,
-                               "force residual at rest that counts as converged, rms |m a| / (P_T0 Z0 L0) "
+                               "force residual at rest that counts as converged, rms |m a| / (P_T0 Z0 L0), both solvers "
+                               "(0, the area-drift criterion, only through a scene) "
                                "(3e-3: the coarse apple study in 4.1x fewer steps, its means within 1e-3 "
                                "in A/A0 but 0.5-1.3 more folds per cell: docs/solver.md)")
       ->check(CLI::Range(1e-6, 1e-1))->capture_default_str();
