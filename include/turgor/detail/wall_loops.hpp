@@ -22,6 +22,17 @@ struct IsAxialBondTerm : std::bool_constant<AxialBondTerm<T>> {};
 template <class T>
 struct IsVelocityBondTerm : std::bool_constant<VelocityBondTerm<T>> {};
 
+/// Adds the velocity terms' forces on the first particle of bond `k` to `f`, v = v_first -
+/// v_second (in term order: bond_force and bond_velocity_force share it).
+template <class BondTerms>
+inline void add_velocity_bond_forces(const BondTerms& terms, std::size_t k, const Vec2& v, Vec2& f) {
+  if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
+    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
+      if constexpr (VelocityBondTerm<std::remove_cvref_t<decltype(t)>>) f += t.force(v, k);
+    });
+  }
+}
+
 /// Force on the first particle of bond `k` from its terms: d = x_second - x_first, L = |d|,
 /// v = v_first - v_second.
 template <class BondTerms>
@@ -32,11 +43,7 @@ template <class BondTerms>
     const double tension = sum_terms<IsAxialBondTerm>(terms, 0.0, [&](const auto& t) TURGOR_ALWAYS_INLINE { return t.tension(len, k); });
     f = (tension / len) * d;
   }
-  if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
-    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
-      if constexpr (VelocityBondTerm<std::remove_cvref_t<decltype(t)>>) f += t.force(v, k);
-    });
-  }
+  add_velocity_bond_forces(terms, k, v, f);
   return f;
 }
 
@@ -44,11 +51,7 @@ template <class BondTerms>
 template <class BondTerms>
 [[nodiscard]] inline Vec2 bond_velocity_force(const BondTerms& terms, std::size_t k, const Vec2& v) {
   Vec2 f = Vec2::Zero();
-  if constexpr (any_term<IsVelocityBondTerm, BondTerms>) {
-    for_each_term(terms, [&](const auto& t) TURGOR_ALWAYS_INLINE {
-      if constexpr (VelocityBondTerm<std::remove_cvref_t<decltype(t)>>) f += t.force(v, k);
-    });
-  }
+  add_velocity_bond_forces(terms, k, v, f);
   return f;
 }
 
