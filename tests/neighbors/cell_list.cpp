@@ -203,6 +203,56 @@ TEST_CASE("CellList matches brute force on random clouds") {
   CHECK(total_pairs > 100000);
 }
 
+TEST_CASE("CellList::for_each_pair_in_rows: the rows in order are for_each_pair's sequence, visit for visit") {
+  // The tissue's contact pass evaluates the rows concurrently and applies them in row order
+  // (detail::evaluate_contact_row), which is only the serial pass if this holds exactly.
+  std::mt19937_64 rng(0x4004ULL);
+  std::size_t compared = 0;
+  for (const Cloud kind : {Cloud::uniform, Cloud::clustered, Cloud::ring}) {
+    for (const int n : {0, 1, 40, 2000}) {
+      const std::vector<Vec2> points = make_cloud(kind, n, 2.5, rng);
+      turgor::CellList grid;
+      grid.build(points, 0.07);
+      struct Visit {
+        int i, j;
+        Vec2 x_ij;
+        double r2;
+        bool operator==(const Visit&) const = default;
+      };
+      std::vector<Visit> serial, by_rows, reversed;
+      grid.for_each_pair(points, [&](int i, int j, const Vec2& x, double r2) { serial.push_back({i, j, x, r2}); });
+      const int rows = grid.rows();
+      INFO(cloud_name(kind) << ", n = " << n << ", rows = " << rows);
+      CHECK(rows == (n == 0 ? 0 : grid.cells_y()));
+      for (int row = 0; row < rows; ++row)
+        grid.for_each_pair_in_rows(points, row, row + 1,
+                                   [&](int i, int j, const Vec2& x, double r2) { by_rows.push_back({i, j, x, r2}); });
+      CHECK(by_rows == serial);
+      // Rows visited back to front, each into its own buffer, and concatenated in row order.
+      std::vector<std::vector<Visit>> buffers(static_cast<std::size_t>(rows));
+      for (int row = rows - 1; row >= 0; --row)
+        grid.for_each_pair_in_rows(points, row, row + 1, [&](int i, int j, const Vec2& x, double r2) {
+          buffers[static_cast<std::size_t>(row)].push_back({i, j, x, r2});
+        });
+      for (const auto& b : buffers) reversed.insert(reversed.end(), b.begin(), b.end());
+      CHECK(reversed == serial);
+      // A range of rows is the rows it holds.
+      if (rows >= 3) {
+        std::vector<Visit> middle, expected;
+        grid.for_each_pair_in_rows(points, 1, rows - 1,
+                                   [&](int i, int j, const Vec2& x, double r2) { middle.push_back({i, j, x, r2}); });
+        for (int row = 1; row < rows - 1; ++row)
+          expected.insert(expected.end(), buffers[static_cast<std::size_t>(row)].begin(),
+                          buffers[static_cast<std::size_t>(row)].end());
+        CHECK(middle == expected);
+      }
+      compared += serial.size();
+    }
+  }
+  MESSAGE(compared << " visits compared");
+  CHECK(compared > 1000);
+}
+
 TEST_CASE("CellList::for_each_neighbor matches brute force at random query points") {
   const std::uint64_t seed = 0x4004ULL;
   MESSAGE("neighbour queries: seed = " << seed);

@@ -10,11 +10,13 @@
 /// (particle, segment start); the term's force acts on the particle and its reaction at the
 /// segment's nearest point, split over the segment's ends by the lever rule.
 #include <algorithm>
+#include <concepts>
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
 
+#include "turgor/config.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/detail/wall_loops.hpp"
 #include "turgor/tissue/layout.hpp"
@@ -48,11 +50,33 @@ void tissue_bond_pass(std::vector<Cell>& cells, std::span<const PectinBond> bond
   }
 }
 
-/// Adds the cell-contact term's accelerations (one term: CellContactRepulsion's interface).
-/// `points` is scratch for every cell's wall positions; `search` a NeighborSearch.
+/// One contact the cell-contact pass found: particle p of cell cp against segment (s, s+1) of
+/// cell cs, its force on the particle and the segment parameter t of the nearest point.
+struct ContactRecord {
+  std::size_t cp, p, cs, s;
+  Vec2 force;
+  double t;
+};
+
+/// One grid row's contacts, on a cache line of its own: rows filled by different threads
+/// side by side would otherwise share the lines of their vectors' headers (measured: the rows
+/// of a 100-cell tissue then took as long on two threads as on one).
+struct alignas(64) ContactRow {
+  std::vector<ContactRecord> records;
+};
+
+/// Searches that can visit their pairs by grid row (CellList::for_each_pair_in_rows).
+template <class Search>
+concept RowwisePairSearch = requires(const Search& s, std::span<const Vec2> p) {
+  { s.rows() } -> std::convertible_to<int>;
+  s.for_each_pair_in_rows(p, 0, 0, [](int, int, const Vec2&, double) {});
+};
+
+/// The contact pass's search: every cell's wall particles copied into `points` and `search`
+/// built over them with cutoff g max(scale) + the longest segment; returns the points searched.
 template <class Cell, class ContactTerm, class Search>
-void cell_contact_pass(std::vector<Cell>& cells, const ContactTerm& term, double max_scale, Search& search,
-                       std::vector<Vec2>& points) {
+std::span<const Vec2> build_contact_search(const std::vector<Cell>& cells, const ContactTerm& term, double max_scale,
+                                           Search& search, std::vector<Vec2>& points) {
   const std::size_t nc = cells.size();
   const std::size_t nw = cells.front().wall().size();
   double longest = 0.0;
@@ -64,11 +88,23 @@ void cell_contact_pass(std::vector<Cell>& cells, const ContactTerm& term, double
   }
   const std::span<const Vec2> pts(points.data(), nc * nw);
   search.build(pts, term.thickness * max_scale + std::sqrt(longest));
+  return pts;
+}
+
+/// The contacts of the pair (i, j) of searched points, emit(record) for each, in the order
+/// the pass applies them: particle i against j's segment, then j against i's. Reads positions
+/// only.
+template <class Cell, class ContactTerm, class Emit>
+TURGOR_ALWAYS_INLINE inline void contacts_of_pair(const std::vector<Cell>& cells, const ContactTerm& term, int i, int j,
+                                                  Emit&& emit) {
+  const std::size_t nw = cells.front().wall().size();
+  const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+  const std::size_t ci = ui / nw, cj = uj / nw;
+  if (ci == cj) return;  // same cell: its own non-bonded repulsion handles it
   // Particle p of cell cp against segment (s, s+1) of cell cs.
-  const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) {
-    auto& a = cells[cp].wall();
-    auto& b = cells[cs].wall();
-    const Vec2& x = a.position[p];
+  const auto contact = [&](std::size_t cp, std::size_t p, std::size_t cs, std::size_t s) TURGOR_ALWAYS_INLINE {
+    const Vec2& x = cells[cp].wall().position[p];
+    const auto& b = cells[cs].wall();
     const Vec2& s0 = b.position[s];
     const Vec2& s1 = b.position[(s + 1) % nw];
     const Vec2 e = s1 - s0;
@@ -78,18 +114,47 @@ void cell_contact_pass(std::vector<Cell>& cells, const ContactTerm& term, double
     const double r0 = term.contact_length(cp, cs);
     const double r2 = d.squaredNorm();
     if (r2 >= r0 * r0 || r2 <= 0.0) return;
-    const double f = term.factor(r2, r0);
-    const Vec2 force = f * d;  // on the particle; the reaction acts at the nearest point
-    a.acceleration[p] += force / a.mass;
-    b.acceleration[s] -= ((1.0 - t) / b.mass) * force;
-    b.acceleration[(s + 1) % nw] -= (t / b.mass) * force;
+    // The force on the particle; the reaction acts at the nearest point.
+    emit(ContactRecord{cp, p, cs, s, term.factor(r2, r0) * d, t});
   };
+  contact(ci, ui % nw, cj, uj % nw);
+  contact(cj, uj % nw, ci, ui % nw);
+}
+
+/// A contact's accelerations: the force on the particle, its reaction on the segment's ends
+/// by the lever rule.
+template <class Cell>
+TURGOR_ALWAYS_INLINE inline void apply_contact(std::vector<Cell>& cells, const ContactRecord& c) {
+  auto& a = cells[c.cp].wall();
+  auto& b = cells[c.cs].wall();
+  const std::size_t nw = b.size();
+  a.acceleration[c.p] += c.force / a.mass;
+  b.acceleration[c.s] -= ((1.0 - c.t) / b.mass) * c.force;
+  b.acceleration[(c.s + 1) % nw] -= (c.t / b.mass) * c.force;
+}
+
+/// The contacts found from grid row `row` of a RowwisePairSearch, into `out` (cleared first).
+/// Rows may be evaluated concurrently; applying the rows' records in row order is exactly the
+/// serial pass.
+template <class Cell, class ContactTerm, class Search>
+void evaluate_contact_row(const std::vector<Cell>& cells, const ContactTerm& term, const Search& search,
+                          std::span<const Vec2> pts, int row, std::vector<ContactRecord>& out) {
+  out.clear();
+  search.for_each_pair_in_rows(pts, row, row + 1, [&](int i, int j, const Vec2&, double) {
+    contacts_of_pair(cells, term, i, j, [&](const ContactRecord& c) { out.push_back(c); });
+  });
+}
+
+/// Adds the cell-contact term's accelerations (one term: CellContactRepulsion's interface),
+/// serially. `points` is scratch for every cell's wall positions; `search` a NeighborSearch.
+/// (BasicTissue evaluates the rows of a CellList in parallel with its cells' own rates and
+/// applies them in this pass's order: evaluate_contact_row.)
+template <class Cell, class ContactTerm, class Search>
+void cell_contact_pass(std::vector<Cell>& cells, const ContactTerm& term, double max_scale, Search& search,
+                       std::vector<Vec2>& points) {
+  const std::span<const Vec2> pts = build_contact_search(cells, term, max_scale, search, points);
   search.for_each_pair(pts, [&](int i, int j, const Vec2&, double) {
-    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-    const std::size_t ci = ui / nw, cj = uj / nw;
-    if (ci == cj) return;  // same cell: its own non-bonded repulsion handles it
-    contact(ci, ui % nw, cj, uj % nw);
-    contact(cj, uj % nw, ci, ui % nw);
+    contacts_of_pair(cells, term, i, j, [&](const ContactRecord& c) { apply_contact(cells, c); });
   });
 }
 

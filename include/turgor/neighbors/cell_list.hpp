@@ -51,6 +51,15 @@ class CellList {
   template <class F>
   void for_each_pair(std::span<const Vec2> points, F&& f) const;
 
+  /// The part of for_each_pair that starts in grid rows [row_begin, row_end) (0 <= row_begin
+  /// <= row_end <= rows()): for_each_pair is the rows in ascending order, each row's visits in
+  /// the same order, so a caller may evaluate the rows concurrently (each into its own
+  /// buffer) and apply them in row order for exactly for_each_pair's sequence.
+  template <class F>
+  void for_each_pair_in_rows(std::span<const Vec2> points, int row_begin, int row_end, F&& f) const;
+  /// Grid rows of the last build (cells_y()); 0 before the first.
+  [[nodiscard]] int rows() const noexcept { return size_ == 0 ? 0 : ny_; }
+
   /// Calls f(int j, const Vec2& x_qj, double r2) for every point j with
   /// r2 = |q - x_j|^2 < cutoff^2, x_qj = q - x_j. q may lie anywhere, inside the bounding box or
   /// not. `points` must be the span given to build().
@@ -234,11 +243,17 @@ void CellList::visit_between(const Vec2* p, int a0, int a1, int b0, int b1, F& f
 
 template <class F>
 void CellList::for_each_pair(std::span<const Vec2> points, F&& f) const {
+  for_each_pair_in_rows(points, 0, ny_, f);
+}
+
+template <class F>
+void CellList::for_each_pair_in_rows(std::span<const Vec2> points, int row_begin, int row_end, F&& f) const {
   TURGOR_ASSERT(points.size() == size_);
+  TURGOR_ASSERT(0 <= row_begin && row_begin <= row_end && row_end <= ny_);
   if (size_ == 0) return;
   const Vec2* p = points.data();
   const int* start = cell_start_.data();
-  for (int cy = 0; cy < ny_; ++cy) {
+  for (int cy = row_begin; cy < row_end; ++cy) {
     const bool row_above = cy + 1 < ny_;
     for (int cx = 0; cx < nx_; ++cx) {
       const int c = cy * nx_ + cx;

@@ -38,6 +38,10 @@
 #include "turgor/tissue/parameters.hpp"
 #include "turgor/wall/lennard_jones.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace turgor {
 
 template <CellPolicies Policies, TissuePolicies TP>
@@ -340,6 +344,7 @@ class BasicTissue {
   std::vector<CellType> cells_;
   std::vector<PectinBond> bonds_;
   CellList wall_search_;
+  std::vector<detail::ContactRow> contact_rows_;  // compute_rates: contacts found per grid row
   std::vector<Vec2> wall_points_;
   std::vector<double> fresh_area_;  // per cell [m^2], empty until set_fresh_reference
   std::vector<double> scale_;       // per cell: sqrt(A / A_fresh), 1 before the fresh state
@@ -354,22 +359,77 @@ class BasicTissue {
 
 template <CellPolicies Policies, TissuePolicies TP>
 void BasicTissue<Policies, TP>::compute_rates() {
-  for_each_cell([](CellType& c) { c.compute_rates(); });
   // Length scale of each cell against its relaxed fresh state (1 until that is recorded): the
-  // pectin rest length and the contact length of a pair follow the mean of its two cells.
-  for (std::size_t i = 0; i < cells_.size(); ++i) {
+  // pectin rest length and the contact length of a pair follow the mean of its two cells. It
+  // depends on the wall positions alone, so the contacts can be found while the cells'
+  // own rates are computed.
+  for (std::size_t i = 0; i < cells_.size(); ++i)
     scale_[i] = fresh_area_.empty() ? 1.0
                                     : std::sqrt(std::abs(cells_[i].polygon_area()) / fresh_area_[i]);
-    wall_mass_[i] = cells_[i].wall().mass;
-  }
   const TissueTermContext ctx{bonds_, scale_, wall_mass_, pectin_stiffness_, dissipation_ * tissue_.pectin_damping_ratio,
                               contact_strength_, tissue_.pectin_thickness};
+  const auto update_wall_masses = [&] {
+    for (std::size_t i = 0; i < cells_.size(); ++i) wall_mass_[i] = cells_[i].wall().mass;
+  };
+  const bool contact = TP::contact_terms::size > 0 && contact_strength_ > 0.0;
+  const auto max_scale = [&] { return *std::max_element(scale_.begin(), scale_.end()); };
+#if defined(_OPENMP)
+  // One contact term over a CellList: its rows are evaluated in the same parallel region as
+  // the cells (a thread done with its cells takes rows; the cells keep for_each_cell's static
+  // schedule, so that each thread works on the cells its kick and drift touched), and applied
+  // after the tissue bonds,
+  // in the serial pass's order (detail::evaluate_contact_row), so the result is bitwise that
+  // of the serial pass for any thread count.
+  // On one thread the serial pass below is the same and saves the records.
+  if constexpr (TP::contact_terms::size == 1 && detail::RowwisePairSearch<CellList>) {
+    if (contact && omp_get_max_threads() > 1) {
+      const auto term = std::get<0>(make_terms<typename TP::contact_terms>(ctx));
+      const std::span<const Vec2> pts =
+          detail::build_contact_search(cells_, term, max_scale(), wall_search_, wall_points_);
+      const int rows = wall_search_.rows();
+      std::vector<detail::ContactRow>& buffers = contact_rows_;
+      if (buffers.size() < static_cast<std::size_t>(rows)) buffers.resize(static_cast<std::size_t>(rows));
+      std::vector<std::exception_ptr>& errors = cell_errors_;
+      errors.assign(cells_.size() + 1, nullptr);  // the last: the contact rows'
+      const auto n = static_cast<std::ptrdiff_t>(cells_.size());
+#pragma omp parallel
+      {
+#pragma omp for schedule(static) nowait
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+          try {
+            cells_[static_cast<std::size_t>(i)].compute_rates();
+          } catch (...) {
+            errors[static_cast<std::size_t>(i)] = std::current_exception();
+          }
+        }
+#pragma omp for schedule(dynamic) nowait
+        for (int row = 0; row < rows; ++row) {
+          try {
+            detail::evaluate_contact_row(cells_, term, wall_search_, pts, row, buffers[static_cast<std::size_t>(row)].records);
+          } catch (...) {
+#pragma omp critical(turgor_contact_rows)
+            errors.back() = std::current_exception();
+          }
+        }
+      }
+      for (std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(std::exchange(e, nullptr));
+      update_wall_masses();
+      detail::tissue_bond_pass(cells_, std::span<const PectinBond>(bonds_), make_terms<typename TP::bond_terms>(ctx));
+      for (int row = 0; row < rows; ++row)
+        for (const detail::ContactRecord& c : buffers[static_cast<std::size_t>(row)].records) detail::apply_contact(cells_, c);
+      return;
+    }
+  }
+#endif
+  for_each_cell([](CellType& c) { c.compute_rates(); });
+  update_wall_masses();
   detail::tissue_bond_pass(cells_, std::span<const PectinBond>(bonds_), make_terms<typename TP::bond_terms>(ctx));
   if constexpr (TP::contact_terms::size > 0) {
-    if (contact_strength_ <= 0.0) return;
-    const double max_scale = *std::max_element(scale_.begin(), scale_.end());
+    if (!contact) return;
+    const double m = max_scale();
     for_each_term(make_terms<typename TP::contact_terms>(ctx), [&](const auto& term) {
-      detail::cell_contact_pass(cells_, term, max_scale, wall_search_, wall_points_);
+      detail::cell_contact_pass(cells_, term, m, wall_search_, wall_points_);
     });
   }
 }
