@@ -92,7 +92,8 @@ TEST_CASE("the cell-contact rows evaluated in any order and applied in row order
 }
 
 TEST_CASE("a quasi-static relaxation of a tissue is bitwise identical for 1 and 2 threads") {
-  // FIRE's velocity mixing runs in parallel over the cells (detail::mix_velocities).
+  // FIRE on top of the tissue step: on two threads the contacts go through the row buffers
+  // at every step (and at every check at rest), on one through the serial pass.
   const auto relaxed = [](int threads) {
     turgor::Tissue t = stepped(threads);
     turgor::RelaxationSettings s = turgor::quasi_static_settings();

@@ -132,12 +132,11 @@ template <class S>
   return s;
 }
 
-/// v <- cv v + ca a for every particle; returns the largest |v| / L0 after it [1/s]. A
-/// tissue's cells are mixed in parallel under OpenMP: each particle's update is its own and a
-/// maximum does not depend on its order, so the result is bitwise the same for any thread count.
+/// v <- cv v + ca a for every particle; returns the largest |v| / L0 after it [1/s].
 template <class S>
 double mix_velocities(S& system, double cv, double ca) {
-  const auto mix_cell = [cv, ca](auto& c) {
+  double max_v = 0.0;
+  for_each_guarded_cell(system, [&](std::size_t, auto& c) {
     double v2 = 0.0;
     auto& f = c.fluid();
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -149,19 +148,9 @@ double mix_velocities(S& system, double cv, double ca) {
       w.velocity[k] = cv * w.velocity[k] + ca * w.acceleration[k];
       v2 = std::max(v2, w.velocity[k].squaredNorm());
     }
-    return std::sqrt(v2) / c.numerics().segment_length;
-  };
-  if constexpr (HasCells<S>) {
-    double max_v = 0.0;
-    const auto n = static_cast<std::ptrdiff_t>(system.size());
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(max : max_v)
-#endif
-    for (std::ptrdiff_t i = 0; i < n; ++i) max_v = std::max(max_v, mix_cell(system.cell(static_cast<std::size_t>(i))));
-    return max_v;
-  } else {
-    return mix_cell(system);
-  }
+    max_v = std::max(max_v, std::sqrt(v2) / c.numerics().segment_length);
+  });
+  return max_v;
 }
 
 }  // namespace detail

@@ -376,8 +376,9 @@ void BasicTissue<Policies, TP>::compute_rates() {
 #if defined(_OPENMP)
   // One contact term over a CellList: its rows are evaluated in the same parallel region as
   // the cells (a thread done with its cells takes rows; the cells keep for_each_cell's static
-  // schedule, so that each thread works on the cells its kick and drift touched), and applied
-  // after the tissue bonds,
+  // schedule, so that each thread works on the cells its kick and drift touched; rows go in
+  // chunks of 8, as single rows the coarse tissue's threads spent more time handing them out
+  // than they saved), and applied after the tissue bonds,
   // in the serial pass's order (detail::evaluate_contact_row), so the result is bitwise that
   // of the serial pass for any thread count.
   // On one thread the serial pass below is the same and saves the records.
@@ -402,7 +403,7 @@ void BasicTissue<Policies, TP>::compute_rates() {
             errors[static_cast<std::size_t>(i)] = std::current_exception();
           }
         }
-#pragma omp for schedule(dynamic) nowait
+#pragma omp for schedule(dynamic, 8) nowait
         for (int row = 0; row < rows; ++row) {
           try {
             detail::evaluate_contact_row(cells_, term, wall_search_, pts, row, buffers[static_cast<std::size_t>(row)].records);
