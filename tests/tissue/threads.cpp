@@ -2,7 +2,9 @@
 // tissue's parallel contact pass is the serial one.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -114,5 +116,37 @@ TEST_CASE("a quasi-static relaxation of a tissue is bitwise identical for 1 and 
     for (std::size_t i = 0; i < fa.size(); ++i) REQUIRE(fa.position[i] == fb.position[i]);
     for (std::size_t k = 0; k < a.cell(c).wall().size(); ++k)
       REQUIRE(a.cell(c).wall().position[k] == b.cell(c).wall().position[k]);
+  }
+}
+
+TEST_CASE("a wall that is not finite is reported the same way on 1 and 2 threads") {
+  // With a fresh reference the cell's length scale is NaN too; the row path must not let the
+  // contact search report it first (a ParameterError for its cutoff), because the programs
+  // catch InstabilityError to give up a condition.
+  const turgor::Tissue base = stepped(1);
+  const auto error_of = [&](int threads, std::size_t cell) {
+#if defined(_OPENMP)
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+    turgor::Tissue t = base;
+    t.set_fresh_reference();
+    t.cell(cell).wall().position[3] = turgor::Vec2(std::nan(""), 0.0);
+    std::string what = "no error";
+    try {
+      t.compute_rates();
+    } catch (const turgor::InstabilityError& e) {
+      what = std::string("InstabilityError: ") + e.what();
+    } catch (const std::exception& e) {
+      what = std::string("other: ") + e.what();
+    }
+    return what;
+  };
+  for (const std::size_t cell : {std::size_t{0}, std::size_t{2}}) {
+    const std::string one = error_of(1, cell), two = error_of(2, cell);
+    CAPTURE(one);
+    CHECK(one.rfind("InstabilityError: ", 0) == 0);
+    CHECK(two == one);
   }
 }

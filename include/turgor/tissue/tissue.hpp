@@ -316,6 +316,15 @@ class BasicTissue {
       if (e) std::rethrow_exception(std::exchange(e, nullptr));
   }
 
+  /// Whether every wall position and length scale is finite (compute_rates' row path).
+  [[nodiscard]] bool walls_finite() const noexcept {
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      if (!std::isfinite(scale_[i])) return false;
+      for (const Vec2& x : cells_[i].wall().position)
+        if (!std::isfinite(x.x()) || !std::isfinite(x.y())) return false;
+    }
+    return true;
+  }
   [[nodiscard]] const Vec2& wall_x(int cell_id, int particle) const {
     return cells_[static_cast<std::size_t>(cell_id)].wall().position[static_cast<std::size_t>(particle)];
   }
@@ -381,9 +390,11 @@ void BasicTissue<Policies, TP>::compute_rates() {
   // than they saved), and applied after the tissue bonds,
   // in the serial pass's order (detail::evaluate_contact_row), so the result is bitwise that
   // of the serial pass for any thread count.
-  // On one thread the serial pass below is the same and saves the records.
+  // On one thread the serial pass below is the same and saves the records. A wall that is not
+  // finite also takes the serial pass, so that the cells report it (InstabilityError, naming
+  // the cell) before the contact search would.
   if constexpr (TP::contact_terms::size == 1 && detail::RowwisePairSearch<CellList>) {
-    if (contact && omp_get_max_threads() > 1) {
+    if (contact && omp_get_max_threads() > 1 && walls_finite()) {
       const auto term = std::get<0>(make_terms<typename TP::contact_terms>(ctx));
       const std::span<const Vec2> pts =
           detail::build_contact_search(cells_, term, max_scale(), wall_search_, wall_points_);
