@@ -10,7 +10,6 @@
 /// (particle, segment start); the term's force acts on the particle and its reaction at the
 /// segment's nearest point, split over the segment's ends by the lever rule.
 #include <algorithm>
-#include <concepts>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -63,13 +62,6 @@ struct ContactRecord {
 /// of a 100-cell tissue then took as long on two threads as on one).
 struct alignas(64) ContactRow {
   std::vector<ContactRecord> records;
-};
-
-/// Searches that can visit their pairs by grid row (CellList::for_each_pair_in_rows).
-template <class Search>
-concept RowwisePairSearch = requires(const Search& s, std::span<const Vec2> p) {
-  { s.rows() } -> std::convertible_to<int>;
-  s.for_each_pair_in_rows(p, 0, 0, [](int, int, const Vec2&, double) {});
 };
 
 /// The contact pass's search: every cell's wall particles copied into `points` and `search`
@@ -133,7 +125,7 @@ TURGOR_ALWAYS_INLINE inline void apply_contact(std::vector<Cell>& cells, const C
   b.acceleration[(c.s + 1) % nw] -= (c.t / b.mass) * c.force;
 }
 
-/// The contacts found from grid row `row` of a RowwisePairSearch, into `out` (cleared first).
+/// The contacts found from grid row `row` of a CellList (for_each_pair_in_rows), into `out` (cleared first).
 /// Rows may be evaluated concurrently; applying the rows' records in row order is exactly the
 /// serial pass.
 template <class Cell, class ContactTerm, class Search>

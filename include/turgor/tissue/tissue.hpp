@@ -300,18 +300,27 @@ class BasicTissue {
   template <class F>
   void for_each_cell(F&& f) {
     const auto n = static_cast<std::ptrdiff_t>(cells_.size());
-    std::vector<std::exception_ptr>& errors = cell_errors_;  // reused: no allocation per step
-    errors.assign(cells_.size(), nullptr);
+    cell_errors_.assign(cells_.size(), nullptr);  // reused: no allocation per step
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      try {
-        f(cells_[static_cast<std::size_t>(i)]);
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-      }
+      const auto k = static_cast<std::size_t>(i);
+      guarded(cell_errors_[k], [&] { f(cells_[k]); });
     }
+    rethrow_first(cell_errors_);
+  }
+  /// g(), its exception (if any) kept in `error` instead of thrown: for loops inside OpenMP regions.
+  template <class G>
+  static void guarded(std::exception_ptr& error, G&& g) noexcept {
+    try {
+      g();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  /// Rethrows the first exception `errors` holds (clearing it), if any.
+  static void rethrow_first(std::vector<std::exception_ptr>& errors) {
     for (std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(std::exchange(e, nullptr));
   }
@@ -383,17 +392,15 @@ void BasicTissue<Policies, TP>::compute_rates() {
   const bool contact = TP::contact_terms::size > 0 && contact_strength_ > 0.0;
   const auto max_scale = [&] { return *std::max_element(scale_.begin(), scale_.end()); };
 #if defined(_OPENMP)
-  // One contact term over a CellList: its rows are evaluated in the same parallel region as
-  // the cells (a thread done with its cells takes rows; the cells keep for_each_cell's static
-  // schedule, so that each thread works on the cells its kick and drift touched; rows go in
-  // chunks of 8, as single rows the coarse tissue's threads spent more time handing them out
-  // than they saved), and applied after the tissue bonds,
-  // in the serial pass's order (detail::evaluate_contact_row), so the result is bitwise that
-  // of the serial pass for any thread count.
-  // On one thread the serial pass below is the same and saves the records. A wall that is not
-  // finite also takes the serial pass, so that the cells report it (InstabilityError, naming
-  // the cell) before the contact search would.
-  if constexpr (TP::contact_terms::size == 1 && detail::RowwisePairSearch<CellList>) {
+  // One contact term: the rows of its cell list are evaluated in the same parallel region as
+  // the cells (a thread done with its cells takes rows, in chunks of 8: single rows cost the
+  // coarse tissue more to hand out than they saved), and applied after the tissue bonds in the
+  // serial pass's order (detail::evaluate_contact_row), so the result is bitwise the serial
+  // pass's for any thread count. The cells keep for_each_cell's static schedule, so each
+  // thread works on the cells its kick and drift touched. One thread takes the serial pass
+  // below, which is the same without the records; so does a wall that is not finite, so that
+  // its cell reports it (InstabilityError, naming the cell) before the contact search would.
+  if constexpr (TP::contact_terms::size == 1) {
     if (contact && omp_get_max_threads() > 1 && walls_finite()) {
       const auto term = std::get<0>(make_terms<typename TP::contact_terms>(ctx));
       const std::span<const Vec2> pts =
@@ -402,30 +409,24 @@ void BasicTissue<Policies, TP>::compute_rates() {
       std::vector<detail::ContactRow>& buffers = contact_rows_;
       if (buffers.size() < static_cast<std::size_t>(rows)) buffers.resize(static_cast<std::size_t>(rows));
       std::vector<std::exception_ptr>& errors = cell_errors_;
-      errors.assign(cells_.size() + 1, nullptr);  // the last: the contact rows'
+      errors.assign(cells_.size() + static_cast<std::size_t>(rows), nullptr);  // cells', then rows'
       const auto n = static_cast<std::ptrdiff_t>(cells_.size());
 #pragma omp parallel
       {
 #pragma omp for schedule(static) nowait
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-          try {
-            cells_[static_cast<std::size_t>(i)].compute_rates();
-          } catch (...) {
-            errors[static_cast<std::size_t>(i)] = std::current_exception();
-          }
+          const auto k = static_cast<std::size_t>(i);
+          guarded(errors[k], [&] { cells_[k].compute_rates(); });
         }
 #pragma omp for schedule(dynamic, 8) nowait
         for (int row = 0; row < rows; ++row) {
-          try {
-            detail::evaluate_contact_row(cells_, term, wall_search_, pts, row, buffers[static_cast<std::size_t>(row)].records);
-          } catch (...) {
-#pragma omp critical(turgor_contact_rows)
-            errors.back() = std::current_exception();
-          }
+          const auto k = static_cast<std::size_t>(row);
+          guarded(errors[cells_.size() + k], [&] {
+            detail::evaluate_contact_row(cells_, term, wall_search_, pts, row, buffers[k].records);
+          });
         }
       }
-      for (std::exception_ptr& e : errors)
-        if (e) std::rethrow_exception(std::exchange(e, nullptr));
+      rethrow_first(errors);
       update_wall_masses();
       detail::tissue_bond_pass(cells_, std::span<const PectinBond>(bonds_), make_terms<typename TP::bond_terms>(ctx));
       for (int row = 0; row < rows; ++row)
