@@ -126,31 +126,31 @@ grep -q "turgor 0.1" "$work/old.log" && grep -qE "this is turgor [0-9]+\.[0-9]+\
 cmp "$work/study.before" "$work/cut/study.csv" || fail "a refused old checkpoint changed study.csv"
 # A relaxation factor outside its rule is refused by the option parser, naming the rule, with
 # nothing written: 0.5 lies inside [0, 1000] but not in "0 or [1, 1000]".
-for bad in 0.5 2000 x; do
+# refused OPTION VALUE NAME: the run with OPTION VALUE fails and leaves no $work/NAME behind;
+# its stderr is in $work/NAME.log for the caller's checks of the message.
+refused() {
   set +e
-  "$exe" "${args[@]}" --permeability-factor "$bad" --out "$work/pf" 2> "$work/pf.log"
-  rc=$?
+  "$exe" "${args[@]}" "$1" "$2" --out "$work/$3" 2> "$work/$3.log"
+  local rc=$?
   set -e
-  [ "$rc" -ne 0 ] || fail "--permeability-factor $bad was accepted"
+  [ "$rc" -ne 0 ] || fail "$1 $2 was accepted"
+  [ ! -e "$work/$3" ] || fail "$1 $2 left $work/$3 behind"
+}
+for bad in 0.5 2000 x; do
+  refused --permeability-factor "$bad" pf
   # "--permeability-factor: ..." is the option parser's refusal; scene validation's would start
   # "case_hardening_study: error:" instead.
   grep -q -- "^--permeability-factor: " "$work/pf.log" ||
     fail "--permeability-factor $bad: not refused by the option parser: $(cat "$work/pf.log")"
   grep -q "0 (automatic) or \[1, 1000\]" "$work/pf.log" ||
     fail "--permeability-factor $bad: refusal does not state the rule: $(cat "$work/pf.log")"
-  [ ! -e "$work/pf" ] || fail "--permeability-factor $bad left $work/pf behind"
 done
 # --force-tolerance reaches the effective scene; outside [1e-6, 0.1] it is refused, nothing written.
 "$exe" "${args[@]}" --force-tolerance 3e-3 --print-scene > "$work/tol.toml"
 grep -q "^force_tolerance = 0.003 " "$work/tol.toml" ||
   fail "--force-tolerance 3e-3 is not the scene's: $(grep force_tolerance "$work/tol.toml")"
 for bad in 0 0.5 x; do
-  set +e
-  "$exe" "${args[@]}" --force-tolerance "$bad" --out "$work/tol" 2> "$work/tol.log"
-  rc=$?
-  set -e
-  [ "$rc" -ne 0 ] || fail "--force-tolerance $bad was accepted"
+  refused --force-tolerance "$bad" tol
   grep -q -- "--force-tolerance" "$work/tol.log" || fail "--force-tolerance $bad: refusal does not name it"
-  [ ! -e "$work/tol" ] || fail "--force-tolerance $bad left $work/tol behind"
 done
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"
