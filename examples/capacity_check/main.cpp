@@ -22,6 +22,10 @@
 //   tension_response  the change of T over that of the round cell's tension at the same R;
 //   fluid_fill        sum(m/rho) / (A Z) at the fresh state;
 //   w0_ratio          the cell's fresh water over the round cell's;
+//   solution_error    the largest difference of the water change W(t) - W0 from the round
+//                     cell's own coupled solution (its psi(W) and the same evaporation, by RK4
+//                     from its fresh state) at 0.5, 1, 2, 4 and 8 of its time constants, over
+//                     the round cell's whole change: the coupled check, asked to 1 %;
 //   equilibria        mechanical equilibria of the run.
 //
 // The CellParameters options override the apple preset at --wall-particles, to show which
@@ -29,11 +33,13 @@
 // tissue steps use OpenMP: set OMP_NUM_THREADS=1 for the single cell.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <turgor/cell/relaxation.hpp>
 #include <turgor/cell/round_cell.hpp>
@@ -72,6 +78,7 @@ struct Options {
   double air_potential_kpa = -40.0;
   std::optional<double> contact_strength_ratio, smoothing_ratio, fluid_wall_contact_ratio, attraction_strength_ratio,
       density_diffusion;
+  bool pressure_moment_correction = false;
 };
 
 int run(const Options& o) {
@@ -89,6 +96,7 @@ int run(const Options& o) {
   if (o.fluid_wall_contact_ratio) m.cell.fluid_wall_contact_ratio = *o.fluid_wall_contact_ratio;
   if (o.attraction_strength_ratio) m.cell.attraction_strength_ratio = *o.attraction_strength_ratio;
   if (o.density_diffusion) m.cell.density_diffusion = *o.density_diffusion;
+  m.cell.pressure_moment_correction = o.pressure_moment_correction;
   m.cell.validate();
 
   const turgor::TissueLayout layout = turgor::layout_from_positions(
@@ -127,8 +135,36 @@ int run(const Options& o) {
 
   const Snapshot s0 = snapshot(tissue.cell(0));
   const double w0 = fresh.water[0], psi0 = fresh.law.potential(0, w0).psi;
-  while (run.state().time < until * (1.0 - 1e-12)) run.step(until - run.state().time);
-  if (!run.state().converged) throw turgor::Error("capacity_check: the last equilibrium did not converge");
+  // The coupled run sampled at 1/16, 1/8, ..., 1 of `until` (0.5 to 8 round-cell time constants).
+  std::vector<double> times, changes;
+  for (double f = 1.0 / 16.0; f <= 1.0; f *= 2.0) {
+    const double target = f * until;
+    while (run.state().time < target * (1.0 - 1e-12)) run.step(target - run.state().time);
+    if (!run.state().converged) throw turgor::Error("capacity_check: an equilibrium did not converge");
+    times.push_back(run.state().time);
+    changes.push_back(run.state().water[0] - w0);
+  }
+  // The round cell's own coupled solution: dW/dt = -S rho_sat (a_w(psi(W)) - RH) with its
+  // psi(W), by RK4 from its fresh state, at the same times.
+  const tt::VapourExchange air{t_k, c.relative_humidity};
+  double solution_error = 0.0;
+  {
+    const auto rate = [&](double w) { return -surface * air.drive(round_law.potential(0, w).psi).value; };
+    std::vector<double> round_changes;
+    double t = 0.0, w = round_law.fresh_water();
+    const double h_max = until / 4000.0;
+    for (const double target : times) {
+      while (t < target * (1.0 - 1e-12)) {
+        const double h = std::min(h_max, target - t);
+        const double k1 = rate(w), k2 = rate(w + 0.5 * h * k1), k3 = rate(w + 0.5 * h * k2), k4 = rate(w + h * k3);
+        w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        t += h;
+      }
+      round_changes.push_back(w - round_law.fresh_water());
+    }
+    for (std::size_t k = 0; k < times.size(); ++k)
+      solution_error = std::max(solution_error, std::abs(changes[k] - round_changes[k]) / std::abs(round_changes.back()));
+  }
   const Snapshot s1 = snapshot(tissue.cell(0));
   const double w1 = run.state().water[0], psi1 = run.state().law.potential(0, w1).psi;
   if (!(s1.pressure > 0.0))
@@ -150,14 +186,14 @@ int run(const Options& o) {
   std::printf(
       "wall_particles=%d tolerance=%g capacity_ratio=%.4f tangent_ratio=%.4f fluid_per_wall=%.4f "
       "young_laplace=%.4f young_laplace_last=%.4f pressure_response=%.4f tension_response=%.4f fluid_fill=%.4f "
-      "w0_ratio=%.4f "
+      "w0_ratio=%.4f solution_error=%.4f "
       "equilibria=%zu\n",
       m.cell.wall_particles, o.tolerance, c_sim / c_round_secant, c_sim / c_round,
       (s1.fluid_volume - s0.fluid_volume) / (s1.area * s1.height - s0.area * s0.height),
       s0.pressure * s0.radius * s0.height / s0.tension, s1.pressure * s1.radius * s1.height / s1.tension,
       (s1.pressure - s0.pressure) / (s1.tension / (s1.radius * s1.height) - s0.tension / (s0.radius * s0.height)),
       (s1.tension - s0.tension) / (round_tension(s1.radius) - round_tension(s0.radius)), s0.fill,
-      w0 / round_law.fresh_water(), static_cast<std::size_t>(run.state().equilibria));
+      w0 / round_law.fresh_water(), solution_error, static_cast<std::size_t>(run.state().equilibria));
   return 0;
 }
 
@@ -176,6 +212,8 @@ int main(int argc, char** argv) {
   app.add_option("--fluid-wall-contact-ratio", o.fluid_wall_contact_ratio, "CellParameters::fluid_wall_contact_ratio (r0/dx)");
   app.add_option("--attraction-strength-ratio", o.attraction_strength_ratio, "CellParameters::attraction_strength_ratio");
   app.add_option("--density-diffusion", o.density_diffusion, "CellParameters::density_diffusion");
+  app.add_flag("--pressure-moment-correction", o.pressure_moment_correction,
+               "CellParameters::pressure_moment_correction (A.10 divided by the lattice moment M)");
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);

@@ -8,6 +8,7 @@
 #include "turgor/kernels/quartic.hpp"
 #include "turgor/kernels/cubic_spline.hpp"
 #include "turgor/kernels/wendland_c2.hpp"
+#include "turgor/kernels/lattice_moment.hpp"
 #include "turgor/neighbors/concepts.hpp"
 #include "turgor/neighbors/cell_list.hpp"
 #include "turgor/neighbors/brute_force.hpp"

@@ -1,4 +1,8 @@
 #include "turgor/kernels/quartic.hpp"
+#include "turgor/kernels/lattice_moment.hpp"
+#include "turgor/kernels/cubic_spline.hpp"
+#include "turgor/kernels/wendland_c2.hpp"
+#include "turgor/core/error.hpp"
 
 #include <doctest/doctest.h>
 
@@ -7,6 +11,7 @@
 #include <cmath>
 #include <iomanip>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "turgor/core/types.hpp"
@@ -221,4 +226,27 @@ TEST_CASE("quartic: the kernel gradient's second moment on a lattice, 0.9775 at 
   for (int draw = 0; draw < draws; ++draw)
     mean += lattice_moment(square_lattice(5, 0.1, &rng), 1.3) / draws;
   CHECK(std::abs(mean - 0.977502) < 3e-3);
+}
+
+TEST_CASE("square_lattice_gradient_moment: the library's moment against this file's lattice sum") {
+  // The cell divides A.10 by this value with pressure_moment_correction (cell/parameters.hpp).
+  for (const double h : {0.8, 1.0, 1.3, 1.6, 2.2, 3.0, 6.0})
+    CHECK(turgor::square_lattice_gradient_moment<QuarticKernel>(h) ==
+          doctest::Approx(square_lattice_moment(h)).epsilon(1e-13));
+  CHECK(turgor::square_lattice_gradient_moment<QuarticKernel>(1.3) == doctest::Approx(0.977502).epsilon(2e-6));
+  // Bad input is named, never summed: h/dx outside (0, 100].
+  CHECK_THROWS_AS((void)turgor::square_lattice_gradient_moment<QuarticKernel>(0.0), turgor::ParameterError);
+  CHECK_THROWS_AS((void)turgor::square_lattice_gradient_moment<QuarticKernel>(-1.0), turgor::ParameterError);
+  CHECK_THROWS_AS((void)turgor::square_lattice_gradient_moment<QuarticKernel>(std::nan("")), turgor::ParameterError);
+  CHECK_THROWS_AS((void)turgor::square_lattice_gradient_moment<QuarticKernel>(101.0), turgor::ParameterError);
+}
+
+TEST_CASE_TEMPLATE("square_lattice_gradient_moment tends to the continuum's 1 for every kernel", K,
+                   turgor::QuarticKernel, turgor::CubicSplineKernel, turgor::WendlandC2Kernel) {
+  // -integral of F y^2 over the plane is the integral of W, 1, whatever the kernel; the lattice
+  // sum approaches it as the support covers more lattice points.
+  const double coarse = std::abs(turgor::square_lattice_gradient_moment<K>(1.3) - 1.0);
+  const double fine = std::abs(turgor::square_lattice_gradient_moment<K>(8.0) - 1.0);
+  MESSAGE(std::string(K::name) << ": |M - 1| " << coarse << " at h = 1.3 dx, " << fine << " at 8 dx");
+  CHECK(fine < 2e-3);
 }

@@ -34,6 +34,7 @@
 #include "turgor/fluid/smoothing_length.hpp"
 #include "turgor/fluid/sph.hpp"
 #include "turgor/geometry/polygon.hpp"
+#include "turgor/kernels/lattice_moment.hpp"
 #include "turgor/terms/context.hpp"
 #include "turgor/wall/dashpot.hpp"
 #include "turgor/wall/neo_hookean.hpp"
@@ -56,6 +57,9 @@ class BasicCell {
   explicit BasicCell(const CellParameters& p, const Vec2& centre = Vec2::Zero(), Neighbors search = {})
       : params_(p),
         numerics_(derive_numerics(p)),
+        pressure_force_scale_(p.pressure_moment_correction
+                                  ? 1.0 / square_lattice_gradient_moment<Kernel>(p.smoothing_ratio)
+                                  : 1.0),
         eos_(p.fluid_density, p.compression_modulus),
         wall_law_(p.shear_modulus, p.height, p.wall_thickness, p.beta),
         neighbors_(std::move(search)) {
@@ -149,6 +153,9 @@ class BasicCell {
   [[nodiscard]] WallParticles& wall() noexcept { return wall_; }
   [[nodiscard]] const CellParameters& parameters() const noexcept { return params_; }
   [[nodiscard]] const DerivedNumerics& numerics() const noexcept { return numerics_; }
+  /// The factor on A.10: 1 / square_lattice_gradient_moment of the kernel at h0/dx with
+  /// CellParameters::pressure_moment_correction, else 1.
+  [[nodiscard]] double pressure_force_scale() const noexcept { return pressure_force_scale_; }
   [[nodiscard]] const CellState& state() const noexcept { return state_; }
   [[nodiscard]] const FreshReference& fresh() const noexcept { return fresh_; }
   [[nodiscard]] bool has_fresh_reference() const noexcept { return !fresh_.segment_lengths.empty(); }
@@ -413,6 +420,7 @@ class BasicCell {
 
   CellParameters params_;
   DerivedNumerics numerics_;
+  double pressure_force_scale_;  // 1/M with pressure_moment_correction, else 1 (exact: no change)
   Eos eos_;
   NeoHookeanWall wall_law_;
   CellState state_{};

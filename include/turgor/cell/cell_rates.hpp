@@ -38,7 +38,7 @@ void BasicCell<Policies>::compute_rates() {
   }
   for (std::size_t i = 0; i < nf; ++i) {
     fluid_.pressure[i] = eos_.pressure(fluid_.density[i], reference_pressure);
-    pressure_term_[i] = sph::pressure_term(fluid_.pressure[i], fluid_.density[i]);
+    pressure_term_[i] = pressure_force_scale_ * sph::pressure_term(fluid_.pressure[i], fluid_.density[i]);
     inverse_density_[i] = 1.0 / fluid_.density[i];
     fluid_.acceleration[i].setZero();
     fluid_.density_rate[i] = 0.0;  // accumulates d rho*/dt first

@@ -53,6 +53,14 @@ struct CellParameters {
   /// mean pressure those errors persisted (3 % in the wall layer, measured) and the relaxed
   /// cell kept moving. Both have the same cell-level equilibrium P = -Pi (docs/decisions.md).
   bool osmosis_per_particle = true;
+  /// Divide A.10 by M, the kernel gradient's second moment on the fluid's starting square
+  /// lattice at h0/dx (kernels/lattice_moment.hpp; 0.9775 for the quartic at 1.3). Off (the
+  /// paper's A.10, the default), the fluid carries a uniform pressure across a line as M P, and
+  /// a cell's pressure stands 2-3 % above Young-Laplace on its wall line; on, 0.6-1.9 % below
+  /// it, and the drying cell's water capacity converges to the round cell's as the wall is
+  /// refined (docs/transport.md §3). Not a gradient correction: the truncated kernel next to
+  /// the wall still carries the fluid's push onto it.
+  bool pressure_moment_correction = false;
   /// P_amb [Pa]: the pressure of the cell's surroundings (air, apoplast). It is the reference
   /// of the equation of state (P = P_amb + P_T + K[(rho/rho0)^7 - 1]) and an equal inward load
   /// on every wall segment, so the wall and A.18 feel only the gauge pressure P - P_amb while
@@ -76,7 +84,7 @@ struct CellParameters {
 /// valid range, meaning and scene key. Validation, checkpoints (`visit_fields`), scene files
 /// (scene/) and docs/scene.md are all read from this table; a field added to CellParameters
 /// is added here and nowhere else.
-inline constexpr std::array<Field<CellParameters>, 27> cell_fields{{
+inline constexpr std::array<Field<CellParameters>, 28> cell_fields{{
     {.name = "wall_particles", .member = &CellParameters::wall_particles, .symbol = "n_w",
      .range = range::at_least(12, "fewer cannot close a wall around a fluid lattice"),
      .meaning = "wall particles per cell (a multiple of 6 for tissues)",
@@ -143,6 +151,9 @@ inline constexpr std::array<Field<CellParameters>, 27> cell_fields{{
     {.name = "osmosis_per_particle", .member = &CellParameters::osmosis_per_particle,
      .meaning = "A.18 driven by each particle's pressure (true) or the cell's mean (false)",
      .scene = {"osmosis_per_particle"}},
+    {.name = "pressure_moment_correction", .member = &CellParameters::pressure_moment_correction,
+     .meaning = "A.10 divided by the kernel gradient's lattice moment M (pressure level at Young-Laplace)",
+     .scene = {"pressure_moment_correction"}},
     {.name = "ambient_pressure", .member = &CellParameters::ambient_pressure, .symbol = "P_amb",
      .unit = "Pa", .range = range::non_negative(),
      .meaning = "pressure of the surroundings: reference of A.13 and inward load on the wall (0: the paper's A.13)",
