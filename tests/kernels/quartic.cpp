@@ -249,4 +249,5 @@ TEST_CASE_TEMPLATE("square_lattice_gradient_moment tends to the continuum's 1 fo
   const double fine = std::abs(turgor::square_lattice_gradient_moment<K>(8.0) - 1.0);
   MESSAGE(std::string(K::name) << ": |M - 1| " << coarse << " at h = 1.3 dx, " << fine << " at 8 dx");
   CHECK(fine < 2e-3);
+  CHECK(fine < coarse / 10.0);
 }

@@ -109,8 +109,10 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
   // wall 3.5 % faster than Young-Laplace on the wall line, which makes the cell stiffer. The
   // bound is the measured error with room for the tolerance's 1 %. It fails for a missing term
   // (without A.8's spring the capacity is 12 times larger) and for a change of either effect by
-  // a few percent, a fix included: without the pressure offset the ratio would be about 1.07
-  // (the gap's 8 % left).
+  // a few percent, a fix included: without the pressure offset (A.10 over the lattice moment,
+  // CellParameters::pressure_moment_correction) capacity_check measures 1.0649, the gap's 8 %
+  // left. With that option at 192 wall particles the issue's 1 % is met (0.43 %, capacity_check
+  // --wall-particles 192 --pressure-moment-correction; about 3 min, so a program, not a test).
   CHECK(c_sim / c_oracle == turgor::test::approx(1.0).epsilon(0.05));
   // (3) It tends to the equilibrium with the air: after 8 oracle tau (7.8 of its own, where
   // the exponential leaves 0.04 %) psi is within 1 % of psi_air.
