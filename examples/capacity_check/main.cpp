@@ -28,10 +28,19 @@
 //                     the round cell's whole change: the coupled check, asked to 1 %;
 //   equilibria        mechanical equilibria of the run.
 //
+// With --cells N > 1 the run is a zig-zag column of N such cells (block_layout with one cell
+// per row), each sharing one wall of conductance G (transport/network.hpp, at --permeability)
+// with the next, whose top cell alone evaporates, through its two upper edges: the row of cells
+// with one evaporating end of the transport test, coupled. solution_error is then taken over
+// every cell against the round cells' own network solution, and the other outputs are the
+// bottom cell's. The cells of a column are glued by the pectin layer (A.21), so they are not
+// free round cells.
+//
 // The CellParameters options override the apple preset at --wall-particles, to show which
 // part of the cell sets which effect. One line of key=value pairs goes to standard output. The
 // tissue steps use OpenMP: set OMP_NUM_THREADS=1 for the single cell.
 #include <CLI/CLI.hpp>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -79,10 +88,15 @@ struct Options {
   std::optional<double> contact_strength_ratio, smoothing_ratio, fluid_wall_contact_ratio, attraction_strength_ratio,
       density_diffusion;
   bool pressure_moment_correction = false;
+  int cells = 1;
+  std::optional<double> permeability;
 };
 
 int run(const Options& o) {
   if (!(o.tolerance > 0.0)) throw turgor::ParameterError("--tolerance", o.tolerance, "(0, inf)");
+  if (o.cells < 1 || o.cells > 20) throw turgor::ParameterError("--cells", o.cells, "[1, 20]");
+  if (o.permeability && !(*o.permeability > 0.0 && std::isfinite(*o.permeability)))
+    throw turgor::ParameterError("--permeability", *o.permeability, "(0, inf) m/(Pa s)");
   turgor::materials::Material m = turgor::materials::apple_material(o.wall_particles);
   const double half_turgor_kpa = 0.5e-3 * m.cell.turgor;
   if (!(o.air_potential_kpa < 0.0 && o.air_potential_kpa >= -half_turgor_kpa)) {
@@ -99,8 +113,11 @@ int run(const Options& o) {
   m.cell.pressure_moment_correction = o.pressure_moment_correction;
   m.cell.validate();
 
-  const turgor::TissueLayout layout = turgor::layout_from_positions(
-      {{0, 0}}, turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness));
+  const double pitch = turgor::lattice_pitch(m.cell.hexagon_perimeter, m.tissue.pectin_thickness);
+  // One cell, or a zig-zag column of --cells (block_layout's rows of one cell), each sharing one
+  // wall with the next, whose top cell alone evaporates (through its two upper edges).
+  const turgor::TissueLayout layout =
+      o.cells == 1 ? turgor::layout_from_positions({{0, 0}}, pitch) : turgor::block_layout(o.cells, 1, pitch);
   turgor::Tissue tissue(m.cell, layout, m.tissue);
   turgor::RelaxationSettings settings = turgor::quasi_static_settings();
   settings.force_tolerance = settings.pressure_tolerance = o.tolerance;
@@ -117,6 +134,8 @@ int run(const Options& o) {
   const double psi_air = o.air_potential_kpa * 1e3;
   c.relative_humidity = tt::water_activity(psi_air, c.air_temperature_k());
   c.max_water_step = 2.5e-4;
+  if (o.permeability) c.membrane_permeability = *o.permeability;
+  if (o.cells > 1) c.faces = tt::EvaporatingFaces::top;
   turgor::protocol::DryingInTime run(tissue, m, c, settings, fresh);
 
   // The round cell: dW/dpsi = 1 / (dP/dW + dPi/dW) at the fresh state, dPi/dW = -Pi0 / W0.
@@ -131,39 +150,94 @@ int run(const Options& o) {
   const double e_slope = tt::saturation_vapour_density(t_k) * c.relative_humidity *
                          tt::constants::water_molar_volume / (tt::constants::gas_constant * t_k);
   const double surface = c.mass_transfer_coefficient * m.cell.hexagon_perimeter * m.cell.height;
-  const double until = 8.0 * c_round / (surface * e_slope);
+  // The round cells' network (transport/network.hpp's, from the hexagon's side): a wall
+  // conductance G between neighbours, and the top cell's two upper edges in a column.
+  const std::size_t n = static_cast<std::size_t>(o.cells);
+  const double side = m.cell.hexagon_perimeter / 6.0;
+  const double g_wall = tt::wall_conductance(c.membrane_permeability, side, m.cell.height);
+  std::vector<double> surfaces(n, 0.0);
+  surfaces[n - 1] = n == 1 ? surface : c.mass_transfer_coefficient * 2.0 * side * m.cell.height;
+  // The slowest time constant of the linearised network, dW/dt = -K (W - W_inf) with
+  // K = (G L + diag(S e')) / C (L the column's graph Laplacian); for one cell C / (S e').
+  double slowest = c_round / (surface * e_slope);
+  if (n > 1) {
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (Eigen::Index i = 0; i + 1 < static_cast<Eigen::Index>(n); ++i) {
+      k(i, i) += g_wall;
+      k(i + 1, i + 1) += g_wall;
+      k(i, i + 1) -= g_wall;
+      k(i + 1, i) -= g_wall;
+    }
+    for (std::size_t i = 0; i < n; ++i) k(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) += surfaces[i] * e_slope;
+    k /= c_round;
+    slowest = 1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(k).eigenvalues().minCoeff();
+  }
+  const double until = 8.0 * slowest;
 
   const Snapshot s0 = snapshot(tissue.cell(0));
   const double w0 = fresh.water[0], psi0 = fresh.law.potential(0, w0).psi;
-  // The coupled run sampled at 1/16, 1/8, ..., 1 of `until` (0.5 to 8 round-cell time constants).
-  std::vector<double> times, changes;
+  // The coupled run sampled at 1/16, 1/8, ..., 1 of `until` (0.5 to 8 of the round cells'
+  // slowest time constant): each cell's water change.
+  std::vector<double> times;
+  std::vector<std::vector<double>> changes;
   for (double f = 1.0 / 16.0; f <= 1.0; f *= 2.0) {
     const double target = f * until;
     while (run.state().time < target * (1.0 - 1e-12)) run.step(target - run.state().time);
     if (!run.state().converged) throw turgor::Error("capacity_check: an equilibrium did not converge");
     times.push_back(run.state().time);
-    changes.push_back(run.state().water[0] - w0);
+    std::vector<double> d(n);
+    for (std::size_t i = 0; i < n; ++i) d[i] = run.state().water[i] - fresh.water[i];
+    changes.push_back(std::move(d));
   }
-  // The round cell's own coupled solution: dW/dt = -S rho_sat (a_w(psi(W)) - RH) with its
-  // psi(W), by RK4 from its fresh state, at the same times.
+  // The round cells' own coupled solution, by RK4 from their fresh state at the same times:
+  // dW_i/dt = sum over neighbours G (psi_j - psi_i) - S_i rho_sat (a_w(psi_i) - RH), psi(W)
+  // the round cell's. The error is the largest difference over the samples and cells, over
+  // the largest of the round cells' whole changes.
   const tt::VapourExchange air{t_k, c.relative_humidity};
   double solution_error = 0.0;
   {
-    const auto rate = [&](double w) { return -surface * air.drive(round_law.potential(0, w).psi).value; };
-    std::vector<double> round_changes;
-    double t = 0.0, w = round_law.fresh_water();
-    const double h_max = until / 4000.0;
+    const auto rates = [&](const std::vector<double>& w) {
+      std::vector<double> psi(n), r(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) psi[i] = round_law.potential(0, w[i]).psi;
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double q = g_wall * (psi[i + 1] - psi[i]);
+        r[i] += q;
+        r[i + 1] -= q;
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        if (surfaces[i] > 0.0) r[i] -= surfaces[i] * air.drive(psi[i]).value;
+      return r;
+    };
+    const auto axpy = [&](const std::vector<double>& w, double a, const std::vector<double>& k) {
+      std::vector<double> out(n);
+      for (std::size_t i = 0; i < n; ++i) out[i] = w[i] + a * k[i];
+      return out;
+    };
+    std::vector<std::vector<double>> round_changes;
+    double t = 0.0;
+    std::vector<double> w(n, round_law.fresh_water());
+    const double h_max = until / (4000.0 * static_cast<double>(n * n));  // the fastest wall mode is about n^2 faster
     for (const double target : times) {
       while (t < target * (1.0 - 1e-12)) {
         const double h = std::min(h_max, target - t);
-        const double k1 = rate(w), k2 = rate(w + 0.5 * h * k1), k3 = rate(w + 0.5 * h * k2), k4 = rate(w + h * k3);
-        w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        const auto k1 = rates(w), k2 = rates(axpy(w, 0.5 * h, k1)), k3 = rates(axpy(w, 0.5 * h, k2)),
+                   k4 = rates(axpy(w, h, k3));
+        for (std::size_t i = 0; i < n; ++i) w[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         t += h;
       }
-      round_changes.push_back(w - round_law.fresh_water());
+      std::vector<double> d(n);
+      for (std::size_t i = 0; i < n; ++i) d[i] = w[i] - round_law.fresh_water();
+      round_changes.push_back(std::move(d));
     }
+    double scale = 0.0;
+    for (double d : round_changes.back()) scale = std::max(scale, std::abs(d));
     for (std::size_t k = 0; k < times.size(); ++k)
-      solution_error = std::max(solution_error, std::abs(changes[k] - round_changes[k]) / std::abs(round_changes.back()));
+      for (std::size_t i = 0; i < n; ++i) {
+        solution_error = std::max(solution_error, std::abs(changes[k][i] - round_changes[k][i]) / scale);
+        if (n > 1)
+          std::fprintf(stderr, "t=%.6g s cell %zu: W - W0 %.6e kg, round cells %.6e kg\n", times[k], i, changes[k][i],
+                       round_changes[k][i]);
+      }
   }
   const Snapshot s1 = snapshot(tissue.cell(0));
   const double w1 = run.state().water[0], psi1 = run.state().law.potential(0, w1).psi;
@@ -212,6 +286,12 @@ int main(int argc, char** argv) {
   app.add_option("--fluid-wall-contact-ratio", o.fluid_wall_contact_ratio, "CellParameters::fluid_wall_contact_ratio (r0/dx)");
   app.add_option("--attraction-strength-ratio", o.attraction_strength_ratio, "CellParameters::attraction_strength_ratio");
   app.add_option("--density-diffusion", o.density_diffusion, "CellParameters::density_diffusion");
+  app.add_option("--cells", o.cells,
+                 "cells: 1, or a column of N (each sharing one wall with the next) whose top cell alone "
+                 "evaporates; the other outputs are the bottom cell's")
+      ->capture_default_str();
+  app.add_option("--permeability", o.permeability,
+                 "membrane hydraulic conductivity L_p of the cells' walls [m/(Pa s)] (default: drying_in_time's)");
   app.add_flag("--pressure-moment-correction", o.pressure_moment_correction,
                "CellParameters::pressure_moment_correction (A.10 divided by the lattice moment M)");
   CLI11_PARSE(app, argc, argv);
