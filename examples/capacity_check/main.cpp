@@ -160,6 +160,7 @@ int run(const Options& o) {
   // The slowest time constant of the linearised network, dW/dt = -K (W - W_inf) with
   // K = (G L + diag(S e')) / C (L the column's graph Laplacian); for one cell C / (S e').
   double slowest = c_round / (surface * e_slope);
+  double fastest_rate = 0.0;  // the largest eigenvalue, which bounds the RK4 step below
   if (n > 1) {
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
     for (Eigen::Index i = 0; i + 1 < static_cast<Eigen::Index>(n); ++i) {
@@ -170,7 +171,9 @@ int run(const Options& o) {
     }
     for (std::size_t i = 0; i < n; ++i) k(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) += surfaces[i] * e_slope;
     k /= c_round;
-    slowest = 1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(k).eigenvalues().minCoeff();
+    const Eigen::VectorXd rates = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(k).eigenvalues();
+    slowest = 1.0 / rates.minCoeff();
+    fastest_rate = rates.maxCoeff();
   }
   const double until = 8.0 * slowest;
 
@@ -216,7 +219,10 @@ int run(const Options& o) {
     std::vector<std::vector<double>> round_changes;
     double t = 0.0;
     std::vector<double> w(n, round_law.fresh_water());
-    const double h_max = until / (4000.0 * static_cast<double>(n * n));  // the fastest wall mode is about n^2 faster
+    // 4,000 steps over the run, and for a column at most 0.5 / (its fastest rate), well inside
+    // RK4's stability limit of 2.785 (a small --permeability separates the two by 1e3 or more).
+    double h_max = until / 4000.0;
+    if (fastest_rate > 0.0) h_max = std::min(h_max, 0.5 / fastest_rate);
     for (const double target : times) {
       while (t < target * (1.0 - 1e-12)) {
         const double h = std::min(h_max, target - t);
@@ -241,9 +247,12 @@ int run(const Options& o) {
   }
   const Snapshot s1 = snapshot(tissue.cell(0));
   const double w1 = run.state().water[0], psi1 = run.state().law.potential(0, w1).psi;
-  if (!(s1.pressure > 0.0))
-    throw turgor::Error("capacity_check: the cell went slack (P = " + std::to_string(s1.pressure) +
-                        " Pa at the last equilibrium); take a wetter --air-potential-kpa");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p_i = tissue.cell(i).mean_pressure();
+    if (!(p_i > 0.0))
+      throw turgor::Error("capacity_check: cell " + std::to_string(i) + " went slack (P = " + std::to_string(p_i) +
+                          " Pa at the last equilibrium); take a wetter --air-potential-kpa");
+  }
   // The round cell's water at psi1, by bisection on its psi(W) (which rises with W while turgid).
   const double wr0 = round_law.fresh_water(), psi_r0 = round_law.potential(0, wr0).psi;
   double lo = 0.5 * wr0, hi = wr0;

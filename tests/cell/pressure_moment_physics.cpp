@@ -47,7 +47,7 @@ double young_laplace_level(bool correction, double* scale, double* pressure, dou
 
 }  // namespace
 
-TEST_CASE("pressure_moment_correction: the fresh cell's pressure level at Young-Laplace instead of 1/M above") {
+TEST_CASE("pressure_moment_correction: the fresh cell's pressure level at Young-Laplace instead of its balance with M") {
   const double m = turgor::square_lattice_gradient_moment<turgor::QuarticKernel>(1.3);
   double scale_off = 0.0, scale_on = 0.0, p_off = 0.0, p_on = 0.0, ambient = 0.0;
   const double off = young_laplace_level(false, &scale_off, &p_off, &ambient);

@@ -55,10 +55,10 @@ struct CellParameters {
   bool osmosis_per_particle = true;
   /// Divide A.10 by M, the kernel gradient's second moment on the fluid's starting square
   /// lattice at h0/dx (kernels/lattice_moment.hpp; 0.9775 for the quartic at 1.3). Off (the
-  /// paper's A.10, the default), the fluid carries a uniform pressure across a line as M P, and
-  /// a cell's pressure stands 2-3 % above Young-Laplace on its wall line; on, 0.6-1.9 % below
-  /// it, and the drying cell's water capacity converges to the round cell's as the wall is
-  /// refined (docs/transport.md §3). Not a gradient correction: the truncated kernel next to
+  /// paper's A.10, the default), the fluid carries its absolute pressure across a line as
+  /// M (P + P_amb), and a cell's pressure stands 2-3 % above Young-Laplace on its wall line; on,
+  /// 0.6-1.9 % below it, and the drying cell's water capacity is within 0.5 % of the round
+  /// cell's at 192 wall particles (docs/transport.md §3). Not a gradient correction: the truncated kernel next to
   /// the wall still carries the fluid's push onto it.
   bool pressure_moment_correction = false;
   /// P_amb [Pa]: the pressure of the cell's surroundings (air, apoplast). It is the reference

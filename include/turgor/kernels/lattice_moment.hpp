@@ -9,8 +9,8 @@
 /// of such a lattice as M P: in the continuum M = 1 (integration by parts of -F y^2 over the
 /// plane gives the integral of W), on the lattice it is not. For the quartic kernel at
 /// h = 1.3 dx, M = 0.977502. A cell whose fluid starts on the square lattice balances its wall
-/// at M (P + P_amb) = P_amb + T / (R Z), A.10 acting on the absolute pressure: its gauge
-/// pressure stands 3.5 % above Young-Laplace at the apple's fresh turgor (docs/transport.md §3).
+/// at M (P + P_amb) = P_amb + T / (R Z), A.10 acting on the absolute pressure: 3.5 % above
+/// Young-Laplace at the apple's fresh turgor (measured 2.1-2.9 %: docs/transport.md §3).
 /// The cell's optional `pressure_moment_correction` divides A.10 by this M.
 ///
 /// M depends only on h/dx (it is dimensionless: F scales as 1/h^4, A y^2 as dx^4).
