@@ -54,6 +54,9 @@ turgor_add_script_test(study_interrupt_resume tests/study/resume.sh case_hardeni
 turgor_add_script_test(speed_accuracy_smoke tests/speed_accuracy/smoke.sh speed_accuracy)
 # drying_in_time end to end: columns, water balance, bad input, stop and --resume (tests/drying/smoke.sh).
 turgor_add_script_test(drying_in_time_smoke tests/drying/smoke.sh drying_in_time)
+# capacity_check at 24 wall particles: its output line, the column's per-cell lines, bad options
+# refused (tests/capacity_check/smoke.sh).
+turgor_add_script_test(capacity_check_smoke tests/capacity_check/smoke.sh capacity_check)
 # calibrate_transport returns the parameters of a curve the model made itself (tests/calibration/synthetic.sh).
 turgor_add_script_test(calibrate_transport_synthetic tests/calibration/synthetic.sh calibrate_transport)
 
