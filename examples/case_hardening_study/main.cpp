@@ -33,6 +33,7 @@ struct Options {  // the command line; the effective values are read back from t
   std::size_t kinetic_damping = 10;  // dried states only (turgor/protocol/study.hpp)
   double fluid_damping = turgor::quasi_static_settings().fire.fluid_damping;
   double permeability_factor = turgor::quasi_static_settings().fire.permeability_factor;
+  double fluid_inertia = turgor::quasi_static_settings().fire.fluid_inertia;
   double force_tolerance = turgor::quasi_static_settings().force_tolerance;
   bool figures = true, resume = false;
 };
@@ -123,6 +124,12 @@ int main(int argc, char** argv) {
                               "factor on the fluid's viscosity while the quasi-static solver relaxes a dried "
                               "state (1 = the model's; judged at rest it mostly costs steps instead of saving them: docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_damping))->capture_default_str();
+  auto* o_fi = app.add_option("--fluid-inertia", opt.fluid_inertia,
+                              "factor on the fluid particles' inertia (not their mass or any force) while the "
+                              "quasi-static solver relaxes a dried state (1 = off; 3: the coarse apple study's "
+                              "dried states in 1.96x fewer steps, A/A0 within 3e-4 and solidity within 6.2e-3 "
+                              "of the default: docs/solver.md)")
+      ->check(CLI::Range(1.0, turgor::max_fluid_inertia))->capture_default_str();
   auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
                               "factor on the wall permeability while the quasi-static solver relaxes a dried "
                               "state, 0 = as fast as the step allows (faster valve-limited states; 1 = the "
@@ -164,6 +171,7 @@ int main(int argc, char** argv) {
     if (o_kd->count()) scene.relaxation.kinetic_damping = static_cast<std::int64_t>(opt.kinetic_damping);
     if (o_tol->count()) scene.relaxation.force_tolerance = opt.force_tolerance;
     if (o_fd->count()) scene.relaxation.fluid_damping = opt.fluid_damping;
+    if (o_fi->count()) scene.relaxation.fluid_inertia = opt.fluid_inertia;
     if (o_pf->count())  // -0 is 0, with one spelling in the scene and the resume fingerprint
       scene.relaxation.permeability_factor = opt.permeability_factor == 0.0 ? 0.0 : opt.permeability_factor;
     if (o_fig->count()) scene.output.figures = opt.figures;

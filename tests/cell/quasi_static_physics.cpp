@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "turgor/cell/cell.hpp"
 #include "turgor/cell/drying.hpp"
@@ -283,6 +284,119 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   MESSAGE("steps: x 1 " << r1.steps << ", x 5 " << r5.steps);
   CHECK(q5.fluid_damping() == 1.0);
   CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+}
+
+TEST_CASE("fluid inertia: the forces and residuals as they were, the accelerations and the fluid's step limits follow it") {
+  turgor::Cell c = fresh_cell();
+  c.stop_motion();  // the acoustic limit's |v| term out of the way
+  c.compute_rates();
+  const std::vector<turgor::Vec2> a1 = c.fluid().acceleration;
+  const std::vector<turgor::Vec2> w1 = c.wall().acceleration;
+  const turgor::EquilibriumResiduals r1 = turgor::equilibrium_residuals(c);
+  const turgor::TimeStepLimits t1 = c.time_step_limits();
+  c.set_fluid_inertia(4.0);
+  c.compute_rates();
+  for (std::size_t i = 0; i < a1.size(); ++i) REQUIRE(c.fluid().acceleration[i] == turgor::Vec2(a1[i] / 4.0));
+  CHECK(c.wall().acceleration == w1);  // the forces on the wall: unchanged, bit for bit
+  const turgor::EquilibriumResiduals r4 = turgor::equilibrium_residuals(c);
+  CHECK(r4.force == doctest::Approx(r1.force).epsilon(1e-14));  // the residual counts the force
+  CHECK(r4.fluid_force == doctest::Approx(r1.fluid_force).epsilon(1e-14));
+  CHECK(r4.max_force == doctest::Approx(r1.max_force).epsilon(1e-14));
+  const turgor::TimeStepLimits t4 = c.time_step_limits();
+  CHECK(t4.acoustic == doctest::Approx(2.0 * t1.acoustic).epsilon(1e-12));  // c / sqrt(4)
+  CHECK(t4.viscous == doctest::Approx(4.0 * t1.viscous).epsilon(1e-12));
+  // The contact limit takes the lighter of a fluid particle (now 4 m) and a wall particle. In
+  // this cell the wall particle is the lighter, so the limit stays; with a wall made 20 times
+  // heavier than the lightest fluid particle, the fluid's side binds and the limit doubles.
+  const double m_f = *std::min_element(c.fluid().mass.begin(), c.fluid().mass.end());
+  REQUIRE(c.wall().mass < m_f);
+  CHECK(t4.contact == t1.contact);
+  turgor::Cell heavy_wall = fresh_cell();
+  heavy_wall.stop_motion();
+  heavy_wall.set_wall_mass(20.0 * m_f);
+  heavy_wall.compute_rates();
+  const double contact1 = heavy_wall.time_step_limits().contact;
+  heavy_wall.set_fluid_inertia(4.0);
+  heavy_wall.compute_rates();
+  CHECK(heavy_wall.time_step_limits().contact == doctest::Approx(2.0 * contact1).epsilon(1e-12));
+  CHECK(t4.force == doctest::Approx(2.0 * t1.force).epsilon(1e-12));  // sqrt(h / |a|), a / 4
+  CHECK(t4.wall_spring == t1.wall_spring);
+  REQUIRE(std::isfinite(t1.osmosis));
+  CHECK(t4.osmosis == t1.osmosis);  // the mass transfer's limit is not the inertia's
+  // The velocity-dependent share, kept apart for FIRE's power at rest, is divided too.
+  c.set_split_velocity_forces(true);
+  turgor::Cell moving = c;
+  for (std::size_t i = 0; i < moving.fluid().size(); ++i)  // a shear, so the viscosity acts
+    moving.fluid().velocity[i] = turgor::Vec2(1e-4 * std::sin(0.7 * static_cast<double>(i)), -2e-4);
+  moving.set_fluid_inertia(1.0);
+  moving.compute_rates();
+  const std::vector<turgor::Vec2> av1 = moving.fluid().velocity_acceleration;
+  moving.set_fluid_inertia(4.0);
+  moving.compute_rates();
+  for (std::size_t i = 0; i < av1.size(); ++i)
+    REQUIRE(moving.fluid().velocity_acceleration[i] == turgor::Vec2(av1[i] / 4.0));
+  CHECK(std::any_of(av1.begin(), av1.end(), [](const turgor::Vec2& a) { return a.squaredNorm() > 0.0; }));
+  c.set_split_velocity_forces(false);
+  c.set_fluid_inertia(1.0);
+  c.compute_rates();
+  CHECK(c.fluid().acceleration == a1);
+  CHECK_THROWS_WITH_AS(c.set_fluid_inertia(0.5), doctest::Contains("fluid inertia factor"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(c.set_fluid_inertia(20.0), doctest::Contains("fluid inertia factor"), turgor::ParameterError);
+  for (const double bad : {0.5, 20.0}) {
+    turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+    s.fire.fluid_inertia = bad;
+    turgor::Cell d = fresh_cell();
+    CHECK_THROWS_WITH_AS((void)turgor::relax(d, s), doctest::Contains("fire.fluid_inertia"), turgor::ParameterError);
+  }
+  // An option: off in the library's and the programs' settings, and a fresh inflation turns it
+  // off where a caller set it.
+  CHECK(turgor::FireSettings{}.fluid_inertia == 1.0);
+  CHECK(turgor::quasi_static_settings().fire.fluid_inertia == 1.0);
+  turgor::RelaxationSettings on = turgor::quasi_static_settings();
+  on.fire.fluid_inertia = 3.0;
+  CHECK(turgor::fresh_inflation_settings(on).fire.fluid_inertia == 1.0);
+}
+
+TEST_CASE("fluid inertia: the same taut dried state; the scope is undone") {
+  // The taut state at X/X0 = 0.6 of the fluid-damping test above, relaxed with the fluid 3
+  // times heavier: every force is the same, so only the path differs, and the yardsticks are
+  // those of the tests above (A/A0 within 1e-3; the pressure of this nearly slack cell, which
+  // continuity SPH carries along the path, within 1e-2 P_T0).
+  const turgor::WaterContentDrying method{};
+  turgor::Cell q1 = fresh_cell();
+  turgor::Cell q3 = fresh_cell();
+  turgor::prepare_dried_state(q1, 0.6, method);
+  turgor::prepare_dried_state(q3, 0.6, method);
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  const auto r1 = turgor::relax(q1, s);
+  s.fire.fluid_inertia = 3.0;
+  std::size_t checks = 0, heavy = 0;  // the factor is in place while FIRE relaxes
+  s.observer = [&](const turgor::RelaxationProgress&) {
+    ++checks;
+    if (q3.fluid_inertia() == 3.0) ++heavy;
+  };
+  const auto r3 = turgor::relax(q3, s);
+  REQUIRE(r1.converged());
+  REQUIRE(r3.converged());
+  CHECK(checks > 0);
+  CHECK(heavy == checks);
+  MESSAGE("taut cell: " << r1.steps << " steps, " << r3.steps << " with the fluid x 3; A/A0 " << area_ratio(q1)
+                        << " / " << area_ratio(q3) << ", P " << q1.mean_pressure() << " / " << q3.mean_pressure()
+                        << " Pa");
+  CHECK(std::abs(area_ratio(q3) - area_ratio(q1)) < 1e-3);
+  CHECK(std::abs(q3.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
+  CHECK(r3.static_residuals.force < s.force_tolerance);
+  CHECK(q3.fluid_inertia() == 1.0);
+  CHECK(q3.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+  // Undone at a step cap too, and the residuals at rest are those of the model's own inertia.
+  turgor::Cell capped = fresh_cell();
+  turgor::prepare_dried_state(capped, 0.6, method);
+  s.observer = {};
+  s.max_steps = 500;
+  const auto rc = turgor::relax(capped, s);
+  CHECK(rc.status == turgor::RelaxationStatus::step_cap);
+  CHECK(capped.fluid_inertia() == 1.0);
+  CHECK(rc.static_residuals.force == doctest::Approx(turgor::equilibrium_residuals(capped).force).epsilon(1e-12));
 }
 
 TEST_CASE("the permeability factor: the osmosis step follows it, a valve-limited state its drive; the scope is undone") {

@@ -128,6 +128,7 @@ fluid_damping = 5
 permeability_factor = 0
 fresh_fire_steps = 12345
 fire_power_at_rest = true
+fluid_inertia = 3
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -159,6 +160,10 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(sc::relaxation_settings(s).fire.power_at_rest);
   CHECK_FALSE(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.power_at_rest);
   CHECK_FALSE(sc::relaxation_settings(sc::Scene{}).fire.power_at_rest);  // off by default
+  CHECK(s.relaxation.fluid_inertia == 3.0);
+  CHECK(sc::relaxation_settings(s).fire.fluid_inertia == 3.0);
+  CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.fluid_inertia == 1.0);
+  CHECK(sc::relaxation_settings(sc::Scene{}).fire.fluid_inertia == 1.0);  // off by default
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -276,6 +281,11 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
   CHECK(contains(fd, "'relaxation.fluid_damping'"));
   CHECK(contains(fd, "[1, 1000]"));
+  for (const char* bad : {"0.5", "20"}) {
+    const std::string fi = error_of(std::string("[relaxation]\nfluid_inertia = ") + bad + "\n");
+    CHECK(contains(fi, "'relaxation.fluid_inertia'"));
+    CHECK(contains(fi, "[1, 10]"));
+  }
   for (const char* bad : {"-1", "1.5", "200000000"}) {
     const std::string fs = error_of(std::string("[relaxation]\nfresh_fire_steps = ") + bad + "\n");
     CHECK(contains(fs, "'relaxation.fresh_fire_steps'"));

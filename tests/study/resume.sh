@@ -153,4 +153,12 @@ for bad in 0 0.5 x; do
   refused --force-tolerance "$bad" tol
   grep -q -- "--force-tolerance" "$work/tol.log" || fail "--force-tolerance $bad: refusal does not name it"
 done
+# --fluid-inertia reaches the effective scene; outside [1, 10] it is refused, nothing written.
+"$exe" "${args[@]}" --fluid-inertia 3 --print-scene > "$work/fi.toml"
+grep -q "^fluid_inertia = 3.0 " "$work/fi.toml" ||
+  fail "--fluid-inertia 3 is not the scene's: $(grep fluid_inertia "$work/fi.toml")"
+for bad in 0.5 20 x; do
+  refused --fluid-inertia "$bad" fi
+  grep -q -- "--fluid-inertia" "$work/fi.log" || fail "--fluid-inertia $bad: refusal does not name it"
+done
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"

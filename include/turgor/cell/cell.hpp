@@ -207,6 +207,23 @@ class BasicCell {
   }
   [[nodiscard]] double fluid_damping() const noexcept { return fluid_damping_; }
 
+  /// Gives the fluid particles `factor` in [1, max_fluid_inertia] times their inertia: every
+  /// rate evaluation divides their accelerations (and the velocity-dependent share of them) by
+  /// it. Their mass, which enters the density (A.14) and every force, is unchanged, so are the
+  /// forces and every state at rest; equilibrium_residuals() counts the force, the factor times
+  /// m a. The stable-step limits that follow a fluid particle's inertia follow the factor: the
+  /// acoustic (c / sqrt(factor)), the viscous (x factor) and the fluid-wall contact (the
+  /// lightest particle's mass x factor). FIRE's sums and the kinetic energy (every KE criterion
+  /// and gate) keep the particles' masses, so there the fluid counts 1/factor of its inertial
+  /// weight. The quasi-static solver sets it while it relaxes (FireSettings::fluid_inertia;
+  /// fresh_inflation_settings() keeps it at 1) and puts it back at the end. Not part of a
+  /// checkpoint: save at 1.
+  void set_fluid_inertia(double factor) {
+    detail::require_in_closed("fluid inertia factor", factor, 1.0, max_fluid_inertia);
+    fluid_inertia_ = factor;
+  }
+  [[nodiscard]] double fluid_inertia() const noexcept { return fluid_inertia_; }
+
   /// Multiplies the wall permeability L_p of A.18 (the state's, both directions and the valve)
   /// by `factor` in [1, max_permeability_factor], and its stable-step limit with it. The mass
   /// transfer stops where its drive does, so no equilibrium depends on the rate, only on the
@@ -437,6 +454,7 @@ class BasicCell {
   double damping_ = 0.0;
   double dissipation_ = 1.0;
   double fluid_damping_ = 1.0;
+  double fluid_inertia_ = 1.0;  // set_fluid_inertia
   double permeability_factor_ = 1.0;
   bool split_velocity_forces_ = false;
   double initial_diameter_ = 0.0;

@@ -93,6 +93,11 @@ void BasicCell<Policies>::compute_rates() {
     fluid_.density_rate[i] =
         sph::density_rate(fluid_.density[i], fluid_.mass[i], z, fluid_.density_rate[i], z_rate, dm);
   }
+  if (fluid_inertia_ != 1.0) {  // set_fluid_inertia: the forces as they are, a heavier fluid
+    for (std::size_t i = 0; i < nf; ++i) fluid_.acceleration[i] /= fluid_inertia_;
+    if (split)
+      for (std::size_t i = 0; i < nf; ++i) fluid_.velocity_acceleration[i] /= fluid_inertia_;
+  }
 }
 
 template <CellPolicies Policies>
@@ -107,9 +112,13 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   }
   if (a2_max > 0.0) t.force = TimeStepLimits::force_factor * std::sqrt(h_ / std::sqrt(a2_max));
   const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
-  t.acoustic = TimeStepLimits::cfl * h_ / (c + std::sqrt(v2_max));
+  // A heavier fluid (set_fluid_inertia) carries sound at c / sqrt(factor), diffuses momentum
+  // factor times more slowly and rings more slowly on the wall contact.
+  const double c_inertial = fluid_inertia_ == 1.0 ? c : c / std::sqrt(fluid_inertia_);
+  t.acoustic = TimeStepLimits::cfl * h_ / (c_inertial + std::sqrt(v2_max));
   if (params_.viscosity > 0.0)
-    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() / (params_.viscosity * fluid_damping_);
+    t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() * fluid_inertia_ /
+                (params_.viscosity * fluid_damping_);
   double k_max = 0.0, len_min = INFINITY;
   const std::size_t nw = wall_.size();
   for (std::size_t k = 0; k < nw; ++k) {
@@ -131,7 +140,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
                                       length_scale_ * numerics_.fluid_wall_length);
   double k_contact = contact.stiffness(0.9);
   k_contact *= std::max(1.0, state_.attraction_strength_ratio);
-  t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min, wall_.mass) / k_contact);
+  t.contact = TimeStepLimits::spring_factor * std::sqrt(std::min(m_f_min * fluid_inertia_, wall_.mass) / k_contact);
   if constexpr (has_term<typename Policies::particle_terms, Osmosis>) {
     if (state_.permeability > 0.0 && !fluid_.position.empty()) {
       const double area = std::abs(polygon_area());

@@ -6,7 +6,8 @@
 ///
 /// **Residuals** (the physical convergence criterion; docs/solver.md):
 ///  - force residual: the root mean square over every fluid and wall particle of |m_i a_i|,
-///    the net force on the particle, over the turgor load of one wall segment,
+///    the net force on the particle (F m_i |a_i| for a fluid particle made F times heavier
+///    while relaxing, BasicCell::set_fluid_inertia), over the turgor load of one wall segment,
 ///    F_ref = |P_T0| Z0 L0 (L0 = hexagon perimeter / n_w, the particle spacing). At rest every
 ///    velocity-dependent force (dashpots, viscosity) is zero, so a zero residual is a static
 ///    equilibrium of the positions and the densities as they are.
@@ -19,7 +20,8 @@
 ///
 /// **FIRE** (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006; the parameters of FIRE 2.0,
 /// Guenole et al., Comput. Mater. Sci. 175, 109584, 2020), on the system's own leapfrog step.
-/// Before each step, with P = sum_i m_i v_i . a_i the power of the forces:
+/// Before each step, with P = sum_i m_i v_i . a_i the power of the forces (with a heavier fluid,
+/// FireSettings::fluid_inertia, the fluid's share of it is its power over the factor):
 ///  - P > 0: the velocity turns toward the force, v <- (1 - alpha) v + alpha |v| a / |a|
 ///    (norms weighted by the masses, i.e. FIRE in the coordinates sqrt(m) x); after N_delay
 ///    such steps in a row dt grows by f_inc up to dt_max and alpha shrinks by f_alpha;
@@ -170,8 +172,9 @@ template <class S>
     // A cell holds a pressure per particle from its construction (P_amb + P_T0, then the last
     // rate evaluation's), so this is a guard against hand-built particle sets only.
     const bool has_pressures = f.pressure.size() == f.size();
+    const double inertia = c.fluid_inertia();  // the force is inertia x m a (BasicCell::set_fluid_inertia)
     for (std::size_t i = 0; i < f.size(); ++i) {
-      const double q = f.mass[i] * f.acceleration[i].norm() / f_ref;
+      const double q = inertia * f.mass[i] * f.acceleration[i].norm() / f_ref;
       sum2 += q * q;
       sum2_fluid += q * q;
       r.max_force = std::max(r.max_force, q);
@@ -240,8 +243,8 @@ struct FireSettings {
   /// states hovering about the tolerance for 10^5 steps, but it slows the creeping flow to the
   /// equilibrium as much: judged at rest (RelaxationSettings::confirm_at_rest) it mostly costs
   /// steps instead of saving them (docs/solver.md, "Confirmed at rest"). It lowers the viscous stable step
-  /// with it (0.125 h^2 rho0 / (mu factor)); docs/solver.md has the measured trade (fold pattern
-  /// included). 1, the model's viscosity, is the default.
+  /// with it (0.125 h^2 rho0 / (mu factor), times the fluid inertia where that is set);
+  /// docs/solver.md has the measured trade (fold pattern included). 1, the model's viscosity, is the default.
   double fluid_damping = 1.0;
   /// Factor on the wall permeability L_p of A.18 while relaxing, in [1, max_permeability_factor],
   /// or 0 for automatic: each cell's factor then makes its osmosis step limit equal to the
@@ -290,6 +293,17 @@ struct FireSettings {
   /// off: with the power of a copy at rest grape's coarse fresh tissue did not converge in
   /// 200,000 steps. It needs the split (QuasiStaticScope turns it on); without it P is the step's.
   bool power_at_rest = false;
+  /// Factor on the fluid particles' inertia while relaxing a dried state, in [1,
+  /// max_fluid_inertia] (BasicCell::set_fluid_inertia): their accelerations are divided by it,
+  /// their mass and every force are not, so no state at rest depends on it (the path does, as
+  /// for every lever). FIRE's sums and the kinetic energy keep the particles' masses, so the
+  /// fluid counts 1/factor in FIRE's power and in every kinetic-energy test. With a factor of 3
+  /// the coarse apple study's eight dried states took 655,450 steps against 1,285,350, with
+  /// 6–8 times fewer velocity resets in its wrinkled states, at tissue means within 3.0e-4 in
+  /// A/A0 and 6.2e-3 in solidity (docs/solver.md, "More levers"). An option, 1 (off) by default
+  /// until it is measured on every material and at 96 wall particles; fresh_inflation_settings()
+  /// sets it to 1.
+  double fluid_inertia = 1.0;
 };
 
 namespace detail {

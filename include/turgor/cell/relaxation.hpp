@@ -191,11 +191,11 @@ struct RelaxationReport {
   EquilibriumResiduals residuals{};  ///< at the last check (computed at every check)
   /// At the end, at rest and with the model's own parameters: the residuals of the same
   /// configuration with every velocity zero (so the dashpots and the viscosity, A.4 and A.11,
-  /// give nothing) and without the quasi-static solver's factors (fluid damping, wall inertia,
-  /// permeability factor). `residuals` is judged on the forces as the solver stepped them; a
-  /// flow whose viscous drag balances its pressure forces has a small `residuals.force` and a
-  /// large `static_residuals.force`. A dynamic state keeps its velocities (they are zeroed for
-  /// the measurement only).
+  /// give nothing) and without the quasi-static solver's factors (fluid damping, fluid inertia,
+  /// wall inertia, permeability factor). `residuals` is judged on the forces as the solver
+  /// stepped them; a flow whose viscous drag balances its pressure forces has a small
+  /// `residuals.force` and a large `static_residuals.force`. A dynamic state keeps its
+  /// velocities (they are zeroed for the measurement only).
   EquilibriumResiduals static_residuals{};
   /// Checks that passed as stepped and were tested at rest (RelaxationSettings::confirm_at_rest);
   /// in a converged state all but the last failed there.
@@ -252,6 +252,7 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
     detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
+    detail::require_in_closed("fire.fluid_inertia", s.fire.fluid_inertia, 1.0, max_fluid_inertia);
     if (!is_valid_permeability_factor(s.fire.permeability_factor))
       throw ParameterError("fire.permeability_factor", s.fire.permeability_factor,
                            std::string(permeability_factor_rule));
@@ -287,7 +288,8 @@ namespace detail {
 /// The quasi-static solver's changes to a system while it relaxes, undone by restore() or the
 /// destructor: every wall particle's mass times `inertia` (gamma follows the mass,
 /// set_wall_mass), every velocity-dependent force times `dissipation` (set_dissipation) and
-/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping), the wall
+/// the fluid's viscosity times `fluid_damping` besides (set_fluid_damping), the fluid
+/// particles' inertia times `fluid_inertia` (set_fluid_inertia), the wall
 /// permeability times `permeability_factor` (set_permeability_factor), and with
 /// `split_velocity_forces` the velocity-dependent share of the accelerations kept apart
 /// (set_split_velocity_forces, for FireSettings::power_at_rest). None enters the
@@ -297,12 +299,14 @@ template <class S>
 class QuasiStaticScope {
  public:
   QuasiStaticScope(S& system, double inertia, double dissipation, double fluid_damping = 1.0,
-                   double permeability_factor = 1.0, bool split_velocity_forces = false)
+                   double permeability_factor = 1.0, bool split_velocity_forces = false,
+                   double fluid_inertia = 1.0)
       : system_(system), split_(split_velocity_forces) {
     previous_dissipation_ = system_.dissipation();
     for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
       masses_.push_back(c.wall().mass);
       fluid_damping_.push_back(c.fluid_damping());
+      fluid_inertia_.push_back(c.fluid_inertia());
       permeability_factor_.push_back(c.permeability_factor());
     });
     active_ = true;
@@ -313,6 +317,7 @@ class QuasiStaticScope {
     if (split_) system_.set_split_velocity_forces(true);
     for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
       c.set_fluid_damping(fluid_damping);
+      c.set_fluid_inertia(fluid_inertia);
       c.set_permeability_factor(permeability_factor > 0.0 ? permeability_factor : 1.0);
     });
     if (permeability_factor == 0.0) {  // automatic (FireSettings::permeability_factor)
@@ -348,6 +353,7 @@ class QuasiStaticScope {
     for_each_guarded_cell(system_, [&](std::size_t i, auto& c) {
       c.set_wall_mass(masses_[i]);
       c.set_fluid_damping(fluid_damping_[i]);
+      c.set_fluid_inertia(fluid_inertia_[i]);
       c.set_permeability_factor(permeability_factor_[i]);
     });
     active_ = false;
@@ -357,6 +363,7 @@ class QuasiStaticScope {
   S& system_;
   std::vector<double> masses_;
   std::vector<double> fluid_damping_;
+  std::vector<double> fluid_inertia_;
   std::vector<double> permeability_factor_;
   double previous_dissipation_ = 1.0;
   bool split_ = false;
@@ -392,7 +399,8 @@ class QuasiStaticScope {
 
 /// `s` for a fresh inflation: the quasi-static solver's wall inertia chosen to match the fluid's
 /// step (wall_inertia = 0), which the dried states do without (RelaxationSettings::wall_inertia),
-/// and the model's viscosity and L_p (fluid_damping = permeability_factor = 1). The fresh
+/// and the model's viscosity, fluid inertia and L_p (fluid_damping = fluid_inertia =
+/// permeability_factor = 1). The fresh
 /// inflation's per-particle osmosis leaves a mass distribution that depends on its path, and
 /// with it the pressure the fluid carries to the wall: one free apple cell at 96 wall
 /// particles inflated to 0.5 % less area with the viscosity x 5 and 0.9 % less with x 20, at the
@@ -401,6 +409,7 @@ class QuasiStaticScope {
 [[nodiscard]] inline RelaxationSettings fresh_inflation_settings(RelaxationSettings s) {
   s.wall_inertia = 0.0;
   s.fire.fluid_damping = 1.0;
+  s.fire.fluid_inertia = 1.0;
   s.fire.permeability_factor = 1.0;
   s.fire.steps_before_fallback = s.fire.fresh_steps_before_fallback;
   s.fire.power_at_rest = false;
@@ -420,10 +429,10 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
     scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping, s.fire.permeability_factor,
-                  s.fire.power_at_rest);
+                  s.fire.power_at_rest, s.fire.fluid_inertia);
     r.permeability_factor = scope->max_permeability_factor_in_use();
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
-    cell.compute_rates();  // the accelerations with the scope's masses and dissipation
+    cell.compute_rates();  // the accelerations with the scope's masses, fluid inertia and dissipation
   }
   detail::Fire fire(s.fire);
   std::deque<double> areas;  // area at each check, newest last

@@ -24,6 +24,10 @@
 ///                in the fresh apple cell at 96 wall particles, 2.4x at 48, and at 24 it
 ///                ties with the acoustic limit (docs/decisions.md, "Stable dt").
 ///
+/// With a heavier fluid while relaxing (BasicCell::set_fluid_inertia, factor F): c is c / sqrt(F)
+/// in the acoustic limit, the viscous limit is F times longer, and a fluid particle's m in the
+/// contact limit is F m; the force limit follows the accelerations, which are a / F.
+///
 /// All limits are reported so a user sees which term sets dt.
 #include <algorithm>
 #include <limits>
@@ -34,6 +38,14 @@ namespace turgor {
 /// Largest factor on the fluid's viscosity while the quasi-static solver relaxes
 /// (FireSettings::fluid_damping, BasicCell::set_fluid_damping); the viscous limit follows it.
 inline constexpr double max_fluid_damping = 1000.0;
+
+/// Largest factor on the fluid particles' inertia while the quasi-static solver relaxes
+/// (FireSettings::fluid_inertia, BasicCell::set_fluid_inertia); the acoustic, viscous and
+/// contact limits follow it. The density diffusion (delta-SPH) acts on the density, not on the
+/// motion, so its own explicit limit, about h / (delta c0) and not among the step's limits,
+/// does not grow with the factor: the acoustic limit, 0.25 sqrt(factor) h / c at rest, would
+/// pass it somewhere above a factor of about 20. Factors up to 4 were run (docs/solver.md).
+inline constexpr double max_fluid_inertia = 10.0;
 
 /// Largest factor on the wall permeability L_p (A.18) while the quasi-static solver relaxes
 /// (FireSettings::permeability_factor, BasicCell::set_permeability_factor); the osmosis limit

@@ -122,6 +122,7 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
   r.fire.permeability_factor = s.relaxation.permeability_factor;
   r.fire.fresh_steps_before_fallback = static_cast<std::size_t>(s.relaxation.fresh_fire_steps);
   r.fire.power_at_rest = s.relaxation.fire_power_at_rest;
+  r.fire.fluid_inertia = s.relaxation.fluid_inertia;
   if (r.force_tolerance > 0.0) r.check_interval = quasi_static_settings().check_interval;
   return r;
 }

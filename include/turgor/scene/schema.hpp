@@ -137,6 +137,9 @@ struct RelaxationSection {
   std::int64_t fresh_fire_steps = static_cast<std::int64_t>(quasi_static_settings().fire.fresh_steps_before_fallback);
   /// FIRE steers by the forces at rest in dried states (FireSettings::power_at_rest; off).
   bool fire_power_at_rest = quasi_static_settings().fire.power_at_rest;
+  /// Factor on the fluid particles' inertia while the quasi-static solver relaxes a dried state
+  /// (FireSettings::fluid_inertia; 1 = off).
+  double fluid_inertia = quasi_static_settings().fire.fluid_inertia;
   friend bool operator==(const RelaxationSection&, const RelaxationSection&) = default;
 };
 
@@ -196,7 +199,7 @@ inline constexpr std::array<Field<Scene>, 2> scene_fields{{
 }};
 
 /// [relaxation]: the step cap and convergence tolerances of every state.
-inline constexpr std::array<Field<RelaxationSection>, 10> relaxation_fields{{
+inline constexpr std::array<Field<RelaxationSection>, 11> relaxation_fields{{
     {.name = "max_steps", .member = &RelaxationSection::max_steps,
      .range = range::closed(1, 100000000), .meaning = "step cap per state",
      .scene = {"max_steps"}},
@@ -237,6 +240,11 @@ inline constexpr std::array<Field<RelaxationSection>, 10> relaxation_fields{{
      .meaning = "quasi-static dried states only: FIRE's power and the scale of its velocity mixing from the forces at rest, without "
                 "the viscosity and the dashpots (fresh states: as stepped; docs/solver.md)",
      .scene = {"fire_power_at_rest"}},
+    {.name = "fluid_inertia", .member = &RelaxationSection::fluid_inertia,
+     .range = range::closed(1.0, max_fluid_inertia),
+     .meaning = "quasi-static dried states only: factor on the fluid particles' inertia while relaxing, not their mass "
+                "or any force (1 = off; 3 about halved the coarse apple study's dried states; docs/solver.md)",
+     .scene = {"fluid_inertia"}},
 }};
 
 /// Calls `f(section, table, part)` for each field table of the scene ([relaxation], [cell],
