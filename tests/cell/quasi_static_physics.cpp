@@ -357,48 +357,6 @@ TEST_CASE("fluid inertia: the forces and residuals as they were, the acceleratio
   CHECK(turgor::fresh_inflation_settings(on).fire.fluid_inertia == 1.0);
 }
 
-TEST_CASE("fluid inertia: the same taut dried state; the scope is undone") {
-  // The taut state at X/X0 = 0.6 of the fluid-damping test above, relaxed with the fluid 3
-  // times heavier: every force is the same, so only the path differs, and the yardsticks are
-  // those of the tests above (A/A0 within 1e-3; the pressure of this nearly slack cell, which
-  // continuity SPH carries along the path, within 1e-2 P_T0).
-  const turgor::WaterContentDrying method{};
-  turgor::Cell q1 = fresh_cell();
-  turgor::Cell q3 = fresh_cell();
-  turgor::prepare_dried_state(q1, 0.6, method);
-  turgor::prepare_dried_state(q3, 0.6, method);
-  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
-  const auto r1 = turgor::relax(q1, s);
-  s.fire.fluid_inertia = 3.0;
-  std::size_t checks = 0, heavy = 0;  // the factor is in place while FIRE relaxes
-  s.observer = [&](const turgor::RelaxationProgress&) {
-    ++checks;
-    if (q3.fluid_inertia() == 3.0) ++heavy;
-  };
-  const auto r3 = turgor::relax(q3, s);
-  REQUIRE(r1.converged());
-  REQUIRE(r3.converged());
-  CHECK(checks > 0);
-  CHECK(heavy == checks);
-  MESSAGE("taut cell: " << r1.steps << " steps, " << r3.steps << " with the fluid x 3; A/A0 " << area_ratio(q1)
-                        << " / " << area_ratio(q3) << ", P " << q1.mean_pressure() << " / " << q3.mean_pressure()
-                        << " Pa");
-  CHECK(std::abs(area_ratio(q3) - area_ratio(q1)) < 1e-3);
-  CHECK(std::abs(q3.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
-  CHECK(r3.static_residuals.force < s.force_tolerance);
-  CHECK(q3.fluid_inertia() == 1.0);
-  CHECK(q3.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
-  // Undone at a step cap too, and the residuals at rest are those of the model's own inertia.
-  turgor::Cell capped = fresh_cell();
-  turgor::prepare_dried_state(capped, 0.6, method);
-  s.observer = {};
-  s.max_steps = 500;
-  const auto rc = turgor::relax(capped, s);
-  CHECK(rc.status == turgor::RelaxationStatus::step_cap);
-  CHECK(capped.fluid_inertia() == 1.0);
-  CHECK(rc.static_residuals.force == doctest::Approx(turgor::equilibrium_residuals(capped).force).epsilon(1e-12));
-}
-
 TEST_CASE("the permeability factor: the osmosis step follows it, a valve-limited state its drive; the scope is undone") {
   turgor::Cell c = fresh_cell();
   const double osmosis = c.time_step_limits().osmosis;
@@ -525,6 +483,44 @@ turgor::Cell taut_cell() {
   return c;
 }
 }  // namespace
+
+TEST_CASE("fluid inertia: the same taut dried state; the scope is undone") {
+  // The taut state at X/X0 = 0.6 of the fluid-damping test, relaxed with the fluid 3
+  // times heavier: every force is the same, so only the path differs, and the yardsticks are
+  // those of the tests above (A/A0 within 1e-3; the pressure of this nearly slack cell, which
+  // continuity SPH carries along the path, within 1e-2 P_T0).
+  turgor::Cell q1 = taut_cell();
+  turgor::Cell q3 = taut_cell();
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  const auto r1 = turgor::relax(q1, s);
+  s.fire.fluid_inertia = 3.0;
+  std::size_t checks = 0, heavy = 0;  // the factor is in place while FIRE relaxes
+  s.observer = [&](const turgor::RelaxationProgress&) {
+    ++checks;
+    if (q3.fluid_inertia() == 3.0) ++heavy;
+  };
+  const auto r3 = turgor::relax(q3, s);
+  REQUIRE(r1.converged());
+  REQUIRE(r3.converged());
+  CHECK(checks > 0);
+  CHECK(heavy == checks);
+  MESSAGE("taut cell: " << r1.steps << " steps, " << r3.steps << " with the fluid x 3; A/A0 " << area_ratio(q1)
+                        << " / " << area_ratio(q3) << ", P " << q1.mean_pressure() << " / " << q3.mean_pressure()
+                        << " Pa");
+  CHECK(std::abs(area_ratio(q3) - area_ratio(q1)) < 1e-3);
+  CHECK(std::abs(q3.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
+  CHECK(r3.static_residuals.force < s.force_tolerance);
+  CHECK(q3.fluid_inertia() == 1.0);
+  CHECK(q3.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+  // Undone at a step cap too, and the residuals at rest are those of the model's own inertia.
+  turgor::Cell capped = taut_cell();
+  s.observer = {};
+  s.max_steps = 500;
+  const auto rc = turgor::relax(capped, s);
+  CHECK(rc.status == turgor::RelaxationStatus::step_cap);
+  CHECK(capped.fluid_inertia() == 1.0);
+  CHECK(rc.static_residuals.force == doctest::Approx(turgor::equilibrium_residuals(capped).force).epsilon(1e-12));
+}
 
 TEST_CASE("a passing check is confirmed at rest: a viscous creeping flow does not count as an equilibrium") {
   turgor::RelaxationSettings s = creeping_settings(400000);

@@ -145,20 +145,20 @@ for bad in 0.5 2000 x; do
   grep -q "0 (automatic) or \[1, 1000\]" "$work/pf.log" ||
     fail "--permeability-factor $bad: refusal does not state the rule: $(cat "$work/pf.log")"
 done
-# --force-tolerance reaches the effective scene; outside [1e-6, 0.1] it is refused, nothing written.
-"$exe" "${args[@]}" --force-tolerance 3e-3 --print-scene > "$work/tol.toml"
-grep -q "^force_tolerance = 0.003 " "$work/tol.toml" ||
-  fail "--force-tolerance 3e-3 is not the scene's: $(grep force_tolerance "$work/tol.toml")"
-for bad in 0 0.5 x; do
-  refused --force-tolerance "$bad" tol
-  grep -q -- "--force-tolerance" "$work/tol.log" || fail "--force-tolerance $bad: refusal does not name it"
-done
-# --fluid-inertia reaches the effective scene; outside [1, 10] it is refused, nothing written.
-"$exe" "${args[@]}" --fluid-inertia 3 --print-scene > "$work/fi.toml"
-grep -q "^fluid_inertia = 3.0 " "$work/fi.toml" ||
-  fail "--fluid-inertia 3 is not the scene's: $(grep fluid_inertia "$work/fi.toml")"
-for bad in 0.5 20 x; do
-  refused --fluid-inertia "$bad" fi
-  grep -q -- "--fluid-inertia" "$work/fi.log" || fail "--fluid-inertia $bad: refusal does not name it"
-done
+# in_scene OPTION VALUE LINE NAME BAD...: OPTION VALUE puts LINE (the start of a line) into the
+# effective scene; each BAD value is refused, naming OPTION, with nothing written.
+in_scene() {
+  local option=$1 value=$2 line=$3 name=$4
+  shift 4
+  "$exe" "${args[@]}" "$option" "$value" --print-scene > "$work/$name.toml"
+  grep -q "^$line " "$work/$name.toml" ||
+    fail "$option $value is not the scene's: $(grep "${line%% *}" "$work/$name.toml")"
+  for bad in "$@"; do
+    refused "$option" "$bad" "$name"
+    grep -q -- "$option" "$work/$name.log" || fail "$option $bad: refusal does not name it"
+  done
+}
+# --force-tolerance outside [1e-6, 0.1] and --fluid-inertia outside [1, 10] are refused.
+in_scene --force-tolerance 3e-3 "force_tolerance = 0.003" tol 0 0.5 x
+in_scene --fluid-inertia 3 "fluid_inertia = 3.0" fi 0.5 20 x
 echo "resume.sh: ok ($kept of 3 states resumed; study.csv and summary.csv identical; damaged checkpoints refused by name)"
