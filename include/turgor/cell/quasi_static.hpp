@@ -300,7 +300,7 @@ struct FireSettings {
   /// fluid counts 1/factor in FIRE's power and in every kinetic-energy test. With a factor of 3
   /// the coarse apple study's eight dried states took 655,450 steps against 1,285,350, with
   /// 6–8 times fewer velocity resets in its wrinkled states, at tissue means within 3.0e-4 in
-  /// A/A0 and 6.2e-3 in solidity (docs/solver.md, "More levers"). An option, 1 (off) by default
+  /// A/A0 and 6.1e-3 in solidity (docs/solver.md, "More levers"). An option, 1 (off) by default
   /// until it is measured on every material and at 96 wall particles; fresh_inflation_settings()
   /// sets it to 1.
   double fluid_inertia = 1.0;

@@ -42,9 +42,10 @@ inline constexpr double max_fluid_damping = 1000.0;
 /// Largest factor on the fluid particles' inertia while the quasi-static solver relaxes
 /// (FireSettings::fluid_inertia, BasicCell::set_fluid_inertia); the acoustic, viscous and
 /// contact limits follow it. The density diffusion (delta-SPH) acts on the density, not on the
-/// motion, so its own explicit limit, about h / (delta c0) and not among the step's limits,
-/// does not grow with the factor: the acoustic limit, 0.25 sqrt(factor) h / c at rest, would
-/// pass it somewhere above a factor of about 20. Factors up to 4 were run (docs/solver.md).
+/// motion, so its own explicit limit, about 0.125 h / (delta c0) (1.25 h / c0 at delta = 0.1)
+/// and not among the step's limits, does not grow with the factor: the acoustic limit,
+/// 0.25 sqrt(factor) h / c at rest, would pass it near a factor of 25. The study was run at 3,
+/// a rate test at 4 (docs/solver.md).
 inline constexpr double max_fluid_inertia = 10.0;
 
 /// Largest factor on the wall permeability L_p (A.18) while the quasi-static solver relaxes
