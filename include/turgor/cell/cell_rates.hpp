@@ -114,8 +114,7 @@ TimeStepLimits BasicCell<Policies>::time_step_limits() const {
   const double c = eos_.sound_speed(std::max(rho_max, eos_.reference_density()));
   // A heavier fluid (set_fluid_inertia) carries sound at c / sqrt(factor), diffuses momentum
   // factor times more slowly and rings more slowly on the wall contact.
-  const double c_inertial = fluid_inertia_ == 1.0 ? c : c / std::sqrt(fluid_inertia_);
-  t.acoustic = TimeStepLimits::cfl * h_ / (c_inertial + std::sqrt(v2_max));
+  t.acoustic = TimeStepLimits::cfl * h_ / (c / std::sqrt(fluid_inertia_) + std::sqrt(v2_max));
   if (params_.viscosity > 0.0)
     t.viscous = TimeStepLimits::viscous_factor * h_ * h_ * eos_.reference_density() * fluid_inertia_ /
                 (params_.viscosity * fluid_damping_);
