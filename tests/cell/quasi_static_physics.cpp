@@ -413,6 +413,59 @@ TEST_CASE("the permeability factor: the osmosis step follows it, a valve-limited
   CHECK(qa.state().permeability == q1.state().permeability);
 }
 
+TEST_CASE("the automatic permeability factor is chosen from the limits of the scope's own accelerations") {
+  // The force limit reads the fluid's accelerations, which a heavier fluid divides. The factor
+  // must be chosen from the rates evaluated with the scope's factors in place, at rest, as the
+  // solver steps them, not from the rates the state came with.
+  turgor::WaterContentDrying method{};
+  method.turgor_exponent = 4.0;
+  turgor::Cell prepared = fresh_cell();
+  turgor::prepare_dried_state(prepared, 0.8, method);
+  // A state far from rest, so that the force limit binds: the fluid particle nearest wall
+  // particle 0 moved to 0.4 of its distance from it, into the steep part of the fluid-wall repulsion.
+  {
+    auto& x = prepared.fluid().position;
+    const turgor::Vec2 w0 = prepared.wall().position[0];
+    std::size_t nearest = 0;
+    for (std::size_t j = 1; j < x.size(); ++j)
+      if ((x[j] - w0).squaredNorm() < (x[nearest] - w0).squaredNorm()) nearest = j;
+    x[nearest] = w0 + 0.4 * (x[nearest] - w0);
+    prepared.compute_rates();
+  }
+  const double inertia = 4.0;
+  const auto factor_of = [](const turgor::Cell& c) {
+    turgor::TimeStepLimits others = c.time_step_limits();
+    const double own = others.osmosis;
+    others.osmosis = INFINITY;
+    return std::clamp(own / others.stable(), 1.0, turgor::max_permeability_factor);
+  };
+  turgor::Cell expected = prepared;  // the rates as the scope's cell has them before its first step
+  expected.set_fluid_inertia(inertia);
+  expected.stop_motion();
+  expected.compute_rates();
+  const double want = factor_of(expected);
+  turgor::Cell before = prepared;  // the factor set, the rates those the state came with
+  before.set_fluid_inertia(inertia);
+  const double stale = factor_of(before);
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.fire.permeability_factor = 0.0;
+  s.fire.fluid_inertia = inertia;
+  s.max_steps = 50;  // the choice is made before the first step; only the report is read
+  turgor::Cell q = prepared;
+  const auto r = turgor::relax(q, s);
+  const turgor::TimeStepLimits t = expected.time_step_limits();
+  INFO("factor " << r.permeability_factor << ", expected " << want << ", from the rates before the scope " << stale
+                 << "; limits with the heavier fluid: force " << t.force << " acoustic " << t.acoustic << " wall "
+                 << t.wall_spring << " contact " << t.contact << " osmosis " << t.osmosis);
+  CHECK(r.permeability_factor == doctest::Approx(want).epsilon(1e-12));
+  // The undivided accelerations give a force limit sqrt(4) = 2 times shorter (1.7 ns), below
+  // the wall's 2.8 ns, and the osmosis limit would be brought down to it (a factor of 4.3
+  // against 2.5): this case tells the two apart (version 0.12 chose from those rates).
+  CHECK(std::abs(want - stale) > 1e-3 * want);
+  CHECK(q.permeability_factor() == 1.0);
+  CHECK(q.fluid_inertia() == 1.0);
+}
+
 TEST_CASE("the automatic wall inertia: the wall's step brought to the fluid's, never below the model's") {
   // wall_inertia = 0 scales the wall mass by (t_acoustic / t_wall)^2, at least 1. With the
   // preset's 60 MPa the acoustic limit (4.8 ns at 48 wall particles) is below the wall's

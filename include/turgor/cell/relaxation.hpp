@@ -320,7 +320,19 @@ class QuasiStaticScope {
       c.set_fluid_inertia(fluid_inertia);
       c.set_permeability_factor(permeability_factor > 0.0 ? permeability_factor : 1.0);
     });
-    if (permeability_factor == 0.0) {  // automatic (FireSettings::permeability_factor)
+    automatic_permeability_ = permeability_factor == 0.0;
+  }
+  /// Whether the permeability factor is automatic (FireSettings::permeability_factor = 0): then
+  /// the caller evaluates the rates with this scope's factors in place and calls
+  /// choose_permeability_factor() before the first step.
+  [[nodiscard]] bool automatic_permeability() const noexcept { return automatic_permeability_; }
+  /// The automatic permeability factor of every cell: its osmosis limit over the stable step of
+  /// the system's other limits, in [1, max_permeability_factor]. The force limit reads the
+  /// accelerations, so the rates must be current with this scope's wall mass, fluid inertia,
+  /// dissipation and fluid damping; the rates the permeability enters must be evaluated again
+  /// after it.
+  void choose_permeability_factor() {
+    if (automatic_permeability_) {
       const TimeStepLimits t = system_.time_step_limits();
       TimeStepLimits others = t;
       others.osmosis = std::numeric_limits<double>::infinity();
@@ -369,6 +381,7 @@ class QuasiStaticScope {
   bool split_ = false;
   bool previous_split_ = false;
   bool active_ = false;
+  bool automatic_permeability_ = false;
 };
 
 /// The quasi-static wall-inertia factor of `s` for limits `t` (RelaxationSettings::wall_inertia).
@@ -430,9 +443,13 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   if (quasi_static) {
     scope.emplace(cell, r.wall_inertia, s.fire.dissipation, s.fire.fluid_damping, s.fire.permeability_factor,
                   s.fire.power_at_rest, s.fire.fluid_inertia);
-    r.permeability_factor = scope->max_permeability_factor_in_use();
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
     cell.compute_rates();  // the accelerations with the scope's masses, fluid inertia and dissipation
+    if (scope->automatic_permeability()) {
+      scope->choose_permeability_factor();  // from the limits of those accelerations
+      cell.compute_rates();                 // the mass transfer with the chosen factor
+    }
+    r.permeability_factor = scope->max_permeability_factor_in_use();
   }
   detail::Fire fire(s.fire);
   std::deque<double> areas;  // area at each check, newest last
