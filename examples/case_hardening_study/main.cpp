@@ -61,7 +61,7 @@ turgor::protocol::StudyPlan plan_of(const sc::Scene& scene, const std::vector<st
   physics.output = {};
   const auto res = sc::resolution_of(scene);
   plan.fingerprint = {{"resolution", res ? std::string(sc::name(*res)) : std::to_string(scene.cell.wall_particles)},
-                      {"method", std::string(sc::name(scene.method))}, {"scene", sc::to_toml(physics)},
+                      {"method", std::string(sc::name(scene.method))}, {"scene", sc::to_toml(physics, sc::Comments::no)},
                       {"kinetic_damping", std::to_string(plan.kinetic_damping)}, {"format", "case_hardening_study 1"},
                       // States judged before version 0.7 were not confirmed at rest (docs/solver.md).
                       {"criterion", std::string(turgor::criterion_name(plan.relaxation))}};
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
                               "factor on the fluid particles' inertia (not their mass or any force) while the "
                               "quasi-static solver relaxes a dried state (1 = off; 3: the coarse apple study's "
                               "dried states in 1.96x fewer steps, A/A0 within 3e-4 and solidity within 6.1e-3 "
-                              "of the default: docs/solver.md)")
+                              "of the default, but grape's in more: docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_inertia))->capture_default_str();
   auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
                               "factor on the wall permeability while the quasi-static solver relaxes a dried "

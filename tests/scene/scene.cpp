@@ -32,6 +32,34 @@ bool contains(const std::string& s, std::string_view part) { return s.find(part)
 
 }  // namespace
 
+TEST_CASE("the scene's values without comments parse back to the same scene and carry every value line") {
+  sc::Scene s;
+  s.relaxation.fluid_inertia = 3.0;
+  s.cell.wall_particles = 48;
+  const std::string values = sc::to_toml(s, sc::Comments::no);
+  CHECK_FALSE(contains(values, "#"));
+  CHECK(sc::parse_scene(values, "values.toml") == s);
+  // The same `key = value` lines, in the same order, as the commented text.
+  std::string stripped;
+  std::istringstream lines(sc::to_toml(s));
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty() && line.front() == '#') continue;
+    const auto note = line.find("  # ");
+    if (note != std::string::npos) {
+      line.erase(note);
+      line.erase(line.find_last_not_of(' ') + 1);
+    }
+    stripped += line + '\n';
+  }
+  while (!stripped.empty() && stripped.front() == '\n') stripped.erase(0, 1);
+  std::string values_trimmed = values;
+  while (!values_trimmed.empty() && values_trimmed.front() == '\n') values_trimmed.erase(0, 1);
+  CHECK(values_trimmed == stripped);
+  sc::Scene other = s;
+  other.relaxation.fluid_inertia = 2.0;
+  CHECK(sc::to_toml(other, sc::Comments::no) != values);
+}
+
 TEST_CASE("the default scene prints, parses back identically and prints identically") {
   const sc::Scene s;
   const std::string text = sc::to_toml(s);

@@ -62,24 +62,38 @@ template <class P>
 
 }  // namespace detail
 
+/// Whether to_toml writes the comments (meaning, unit, range) beside the values.
+enum class Comments { yes, no };
+
 /// The scene as TOML: every parameter, each with a comment giving its unit, meaning and valid
-/// range.
-[[nodiscard]] inline std::string to_toml(const Scene& s) {
+/// range. With Comments::no only the tables and the `key = value` lines: the scene's values
+/// alone, which a checkpoint's fingerprint compares (a reworded comment then refuses no
+/// --resume).
+[[nodiscard]] inline std::string to_toml(const Scene& s, Comments comments = Comments::yes) {
   std::ostringstream o;
+  const bool with_comments = comments == Comments::yes;
   const auto line = [&](std::string_view key, const std::string& value, std::string_view note) {
     std::string kv = std::string(key) + " = " + value;
+    if (!with_comments) {
+      o << kv << '\n';
+      return;
+    }
     if (kv.size() < 38) kv.resize(38, ' ');
     o << kv << "  # " << note << '\n';
   };
-  o << "# turgor scene (docs/scene.md): every parameter of a run. Keys carry their unit in the\n"
-       "# name (_um, _kpa, _mpa, ...); keys without one are dimensionless. Accepted by --scene.\n";
+  if (with_comments)
+    o << "# turgor scene (docs/scene.md): every parameter of a run. Keys carry their unit in the\n"
+         "# name (_um, _kpa, _mpa, ...); keys without one are dimensionless. Accepted by --scene.\n";
   for (std::string_view section : sections) {
     if (!section.empty()) o << "\n[" << section << "]\n";
     for (const KeyDoc& k : other_keys) {
       if (k.section != section) continue;
       const std::string value = detail::value_text(s, section, k.key);
-      if (value.empty()) o << "# " << k.key << " = " << k.meaning << '\n';  // resolution
-      else line(k.key, value, k.meaning);
+      if (value.empty()) {
+        if (with_comments) o << "# " << k.key << " = " << k.meaning << '\n';  // resolution
+      } else {
+        line(k.key, value, k.meaning);
+      }
     }
     for_each_field(s, [&](std::string_view table, const auto& field, const auto& object) {
       if (table == section)
