@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
                               "factor on the fluid particles' inertia (not their mass or any force) while the "
                               "quasi-static solver relaxes a dried state (1 = off; 3: the coarse apple study's "
                               "dried states in 1.96x fewer steps, A/A0 within 3e-4 and solidity within 6.1e-3 "
-                              "of the default, but grape's in more: docs/solver.md)")
+                              "of the default, but grape's and carrot's in more: docs/solver.md)")
       ->check(CLI::Range(1.0, turgor::max_fluid_inertia))->capture_default_str();
   auto* o_pf = app.add_option("--permeability-factor", opt.permeability_factor,
                               "factor on the wall permeability while the quasi-static solver relaxes a dried "

@@ -243,7 +243,7 @@ inline constexpr std::array<Field<RelaxationSection>, 11> relaxation_fields{{
     {.name = "fluid_inertia", .member = &RelaxationSection::fluid_inertia,
      .range = range::closed(1.0, max_fluid_inertia),
      .meaning = "quasi-static dried states only: factor on the fluid particles' inertia while relaxing, not their mass "
-                "or any force (1 = off; 3 took the folding states of apple and potato in fewer steps, grape's in more; docs/solver.md)",
+                "or any force (1 = off; 3 took apple's and potato's dried states in fewer steps, grape's and carrot's in more; docs/solver.md)",
      .scene = {"fluid_inertia"}},
 }};
 
