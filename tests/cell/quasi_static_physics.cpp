@@ -464,6 +464,19 @@ TEST_CASE("the automatic permeability factor is chosen from the limits of the sc
   CHECK(std::abs(want - stale) > 1e-3 * want);
   CHECK(q.permeability_factor() == 1.0);
   CHECK(q.fluid_inertia() == 1.0);
+  // Chosen twice, the same factor: the second choice starts again from the model's L_p.
+  turgor::Cell twice = prepared;
+  {
+    turgor::detail::QuasiStaticScope<turgor::Cell> scope(twice, 1.0, 1.0, 1.0, 0.0, false, inertia);
+    twice.stop_motion();
+    twice.compute_rates();
+    REQUIRE(scope.choose_permeability_factor());
+    const double first = twice.permeability_factor();
+    REQUIRE(scope.choose_permeability_factor());
+    CHECK(twice.permeability_factor() == first);
+    CHECK(first == doctest::Approx(want).epsilon(1e-12));
+  }
+  CHECK(twice.permeability_factor() == 1.0);
 }
 
 TEST_CASE("the automatic wall inertia: the wall's step brought to the fluid's, never below the model's") {

@@ -322,27 +322,23 @@ class QuasiStaticScope {
     });
     automatic_permeability_ = permeability_factor == 0.0;
   }
-  /// Whether the permeability factor is automatic (FireSettings::permeability_factor = 0): then
-  /// the caller evaluates the rates with this scope's factors in place and calls
-  /// choose_permeability_factor() before the first step.
-  [[nodiscard]] bool automatic_permeability() const noexcept { return automatic_permeability_; }
-  /// The automatic permeability factor of every cell: its osmosis limit over the stable step of
-  /// the system's other limits, in [1, max_permeability_factor]. The force limit reads the
-  /// accelerations, so the rates must be current with this scope's wall mass, fluid inertia,
-  /// dissipation and fluid damping; the rates the permeability enters must be evaluated again
-  /// after it.
-  void choose_permeability_factor() {
-    if (automatic_permeability_) {
-      const TimeStepLimits t = system_.time_step_limits();
-      TimeStepLimits others = t;
-      others.osmosis = std::numeric_limits<double>::infinity();
-      const double target = others.stable();
-      for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
-        const double own = c.time_step_limits().osmosis;
-        const double f = own / target;
-        c.set_permeability_factor(std::isfinite(f) ? std::clamp(f, 1.0, max_permeability_factor) : 1.0);
-      });
-    }
+  /// Where the permeability factor is automatic (FireSettings::permeability_factor = 0), sets
+  /// every cell's: its osmosis limit at the model's L_p over the stable step of the system's
+  /// other limits, in [1, max_permeability_factor]; returns whether it did. The force limit
+  /// reads the accelerations, so the caller evaluates the rates with this scope's wall mass,
+  /// fluid inertia, dissipation and fluid damping first, and the rates the permeability enters
+  /// again after it. Calling it twice chooses the same factors.
+  bool choose_permeability_factor() {
+    if (!automatic_permeability_) return false;
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) { c.set_permeability_factor(1.0); });
+    TimeStepLimits others = system_.time_step_limits();
+    others.osmosis = std::numeric_limits<double>::infinity();
+    const double target = others.stable();
+    for_each_guarded_cell(system_, [&](std::size_t, auto& c) {
+      const double f = c.time_step_limits().osmosis / target;
+      c.set_permeability_factor(std::isfinite(f) ? std::clamp(f, 1.0, max_permeability_factor) : 1.0);
+    });
+    return true;
   }
   /// The largest permeability factor the scope set on a cell (1 after restore()).
   [[nodiscard]] double max_permeability_factor_in_use() const {
@@ -445,10 +441,8 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
                   s.fire.power_at_rest, s.fire.fluid_inertia);
     cell.stop_motion();    // pseudo-time: the state's velocities mean nothing to it
     cell.compute_rates();  // the accelerations with the scope's masses, fluid inertia and dissipation
-    if (scope->automatic_permeability()) {
-      scope->choose_permeability_factor();  // from the limits of those accelerations
-      cell.compute_rates();                 // the mass transfer with the chosen factor
-    }
+    if (scope->choose_permeability_factor())  // from the limits of those accelerations
+      cell.compute_rates();                     // the mass transfer with the chosen factor
     r.permeability_factor = scope->max_permeability_factor_in_use();
   }
   detail::Fire fire(s.fire);
