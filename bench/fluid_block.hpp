@@ -212,7 +212,9 @@ class FluidBlock {
 
   /// Fraction of the cell's stable-step rule that time_step() takes. Measured on 16^2
   /// particles (a = 0.05, u = 1e-3): at the full rule the block blows up within 300 steps, at
-  /// 1/2 its kinetic energy grows 400-fold in 1,600 steps, at 1/4 it decays. The cost of a
+  /// 1/2 its kinetic energy grows 400-fold in 1,600 steps, at 1/4 it decays. The reason is the
+  /// leapfrog, not the rule: for the density and the velocity it is forward Euler, which grows
+  /// at any step until the viscosity damps it (turgor/integrators/leapfrog.hpp). The cost of a
   /// step does not depend on dt.
   static constexpr double time_step_fraction = 0.25;
 
