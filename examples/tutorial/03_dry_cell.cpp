@@ -3,8 +3,8 @@
 // A dried state is imposed on the relaxed fresh cell: a drying method turns X/X0 into the
 // state's turgor, osmotic potential and wall contraction, and a second relaxation finds the
 // new equilibrium. Every shape ratio is taken against the fresh reference. The relaxations use
-// the programs' quasi-static solver (docs/solver.md): with the apple preset's stiff fluid
-// (K = 60 MPa) the time-accurate default does not settle in a dried state.
+// the programs' quasi-static solver, FIRE (docs/solver.md); the time-accurate default,
+// RelaxationSettings{}, reaches the same states in other steps.
 #include <iostream>
 
 #include <turgor/cell/cell.hpp>

@@ -16,9 +16,14 @@ struct Outcome {
   double dt;
 };
 /// Both runs converge 10x tighter than the default, so their own error is below the default
-/// tolerance that the lever is judged against.
+/// tolerance that the lever is judged against. On the leapfrog, the dynamic solver's step when
+/// these levers were measured: its dt paths differ by their first-order error and so span the
+/// path dependence. With the predictor leapfrog (the dynamic solver's step since version 0.14)
+/// the three dt paths agree to 2.5e-5 in A/A0, so they no longer span it, and the 4x wall
+/// inertia lands 3.6e-4 from them and kinetic damping 7e-5, both well inside the 1e-3 below.
 turgor::RelaxationSettings tight() {
   turgor::RelaxationSettings s;
+  s.integrator = turgor::TimeIntegrator::leapfrog;
   s.area_drift_tolerance = 0.1 * turgor::RelaxationSettings{}.area_drift_tolerance;
   s.kinetic_energy_tolerance = 0.1 * turgor::RelaxationSettings{}.kinetic_energy_tolerance;
   return s;

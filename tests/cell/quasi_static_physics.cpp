@@ -86,21 +86,26 @@ TEST_CASE("the fresh inflation: quasi-static reaches the round cell at P = P_T0 
 }
 
 TEST_CASE("a taut dried state (X/X0 = 0.6): the dynamics' equilibrium, the water kept") {
-  // On a 6 MPa fluid. With the preset's 60 MPa the dynamics do not settle in this state: at the
-  // stable step a wall-layer particle is compressed past the 30 % guard at step 1,480; at half
-  // of it the run ends its 1,000,000 steps at a force residual of 4.4 and KE/E_ref 0.03, a
-  // pressure oscillation that the step limits do not damp (docs/decisions.md). The quasi-static
-  // solver, which the programs use, is compared here with dynamics that do converge.
+  // On a 6 MPa fluid, as since version 0.5: with the preset's 60 MPa the leapfrog's dynamics
+  // did not settle in this state (a wall-layer particle compressed past the 30 % guard at step
+  // 1,480; at half the step a pressure oscillation for 1,000,000 steps). That was the leapfrog's
+  // forward Euler in the density (docs/solver.md, "The leapfrog's density"); the dynamic solver
+  // now steps with the predictor leapfrog, and water_content_physics.cpp compares it with FIRE
+  // at 60 MPa. This test keeps the leapfrog's dynamics it was written for: with the predictor
+  // (fresh and dried) the dynamic cell here lands at A/A0 0.64917 against FIRE's 0.64804,
+  // 1.14e-3 apart, another path of the kind the file comment measures.
   const turgor::WaterContentDrying method{};
   turgor::CellParameters p = turgor::materials::apple(wall_particles);
   p.compression_modulus = 6.0e6;
+  turgor::RelaxationSettings leapfrog = settings(turgor::RelaxationSolver::dynamic);
+  leapfrog.integrator = turgor::TimeIntegrator::leapfrog;
   turgor::Cell d(p);
-  REQUIRE(turgor::relax(d, settings(turgor::RelaxationSolver::dynamic)).converged());
+  REQUIRE(turgor::relax(d, leapfrog).converged());
   d.set_fresh_reference();
   turgor::Cell q = d;
   turgor::prepare_dried_state(d, 0.6, method);
   turgor::prepare_dried_state(q, 0.6, method);
-  const auto rd = turgor::relax(d, settings(turgor::RelaxationSolver::dynamic));
+  const auto rd = turgor::relax(d, leapfrog);
   const auto rq = turgor::relax(q, settings(turgor::RelaxationSolver::quasi_static));
   REQUIRE(rd.converged());
   REQUIRE(rq.converged());
@@ -781,6 +786,7 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
   const auto a = turgor::relax(by_hand, first);
   turgor::RelaxationSettings rest = s;
   rest.solver = turgor::RelaxationSolver::dynamic;
+  rest.integrator = turgor::TimeIntegrator::leapfrog;  // the fallback keeps the quasi-static solver's step
   rest.max_steps = 1500;
   const auto b = turgor::relax(by_hand, rest);
   CHECK(shared.fluid().position == by_hand.fluid().position);

@@ -79,9 +79,11 @@ TEST_CASE("osmosis limit: the derived rate is sharp — the pressure mode turns 
   // Measured once by hand at L_p x 1e4: 4,000 steps at 1.95 / lambda leave a density error of
   // 9e-7, at 2.05 / lambda 4e-3. Bracketing the bound between 1.9 and 2.2 pins the derived
   // lambda to within about 10 %: a wrong factor in it (rho, n_f, the surface) fails here.
-  const auto density_error_at = [](double lambda_dt) {
+  // On the leapfrog; the predictor leapfrog's bound is lambda dt = 1 (below).
+  const auto density_error_at = [](double lambda_dt, turgor::TimeIntegrator integrator = turgor::TimeIntegrator::leapfrog) {
     turgor::Cell cell = permeable_cell(1e4);
     turgor::RelaxationSettings s;
+    s.integrator = integrator;
     s.max_steps = 4000;
     s.fixed_dt = lambda_dt * cell.time_step_limits().osmosis;
     s.max_dt_reductions = 0;
@@ -90,6 +92,17 @@ TEST_CASE("osmosis limit: the derived rate is sharp — the pressure mode turns 
   };
   CHECK(density_error_at(1.9) < 1e-5);
   CHECK(density_error_at(2.2) > 1e-3);
+  // The predictor leapfrog kicks with the rates of the predicted values: stable below
+  // lambda dt = 1 (tests/integrators/leapfrog.cpp), which stable_for_predictor() halves the
+  // osmosis limit for.
+  CHECK(density_error_at(0.9, turgor::TimeIntegrator::predictor_leapfrog) < 1e-5);
+  bool unstable = false;
+  try {
+    unstable = density_error_at(1.2, turgor::TimeIntegrator::predictor_leapfrog) > 1e-3;
+  } catch (const turgor::InstabilityError&) {
+    unstable = true;  // a guard stopped it
+  }
+  CHECK(unstable);
 }
 
 TEST_CASE("force limit: 0.25 sqrt(h / |a|max) of the fluid, finite from the first step") {

@@ -27,8 +27,7 @@ namespace {
 
 constexpr int wall_particles = 48;
 
-/// The programs' solver (docs/solver.md): with K = 60 MPa the dynamic solver's transient into a
-/// dried state compresses wall-layer particles past 30 % (docs/decisions.md), the FIRE one does not.
+/// The programs' solver (docs/solver.md). The dynamic one is compared with it in the last test.
 turgor::RelaxationSettings settings() { return turgor::quasi_static_settings(); }
 
 turgor::Cell relaxed_fresh(const turgor::CellParameters& p) {
@@ -215,4 +214,48 @@ TEST_CASE("the fluid-wall attraction x0.1 moves A/A0 and P/P0 at X/X0 = 0.3 by <
     CHECK(std::abs(a - a1) < 0.01);
     CHECK(std::abs(p - p1) < 0.01);
   }
+}
+
+// The dynamic solver at the preset's K = 60 MPa. The leapfrog half-kicks the continuity
+// density with the rate the last evaluation took at the half-kicked velocity: for the density
+// and the velocity of an acoustic mode that is forward Euler, which grows at any step
+// (tests/integrators/leapfrog.cpp), and in a dried cell the viscosity and the density
+// diffusion no longer hold it. The predictor leapfrog, which the dynamic solver takes by
+// default (RelaxationSettings::integrator = automatic), settles the taut X/X0 = 0.8 state at
+// FIRE's equilibrium (docs/solver.md, "The leapfrog's density").
+TEST_CASE("the dynamic solver settles a dried cell at K = 60 MPa with the predictor leapfrog, not with the leapfrog") {
+  const turgor::WaterContentDrying method{};
+  turgor::Cell fire = fresh_cell(), predicted = fresh_cell(), plain = fresh_cell();
+  for (turgor::Cell* c : {&fire, &predicted, &plain}) turgor::prepare_dried_state(*c, 0.8, method);
+  turgor::RelaxationSettings dynamic = settings();
+  dynamic.solver = turgor::RelaxationSolver::dynamic;
+  const auto rf = turgor::relax(fire, settings());
+  const auto rp = turgor::relax(predicted, dynamic);
+  REQUIRE(rf.converged());
+  REQUIRE(rp.converged());
+  CHECK(rp.integrator == turgor::TimeIntegrator::predictor_leapfrog);
+  CHECK(rf.integrator == turgor::TimeIntegrator::leapfrog);
+  const double a0 = fire.fresh().area;
+  const double af = fire.shape().area / a0, ap = predicted.shape().area / a0;
+  const double p0 = fresh_cell().shape().perimeter;
+  const double pf = fire.shape().perimeter / p0, pp = predicted.shape().perimeter / p0;
+  MESSAGE("X/X0 = 0.8: A/A0 " << ap << " (dynamic, " << rp.steps << " steps) against " << af << " (FIRE, " << rf.steps
+                               << "); P/P0 " << pp << " against " << pf);
+  CHECK(std::abs(ap - af) < 1e-3);
+  CHECK(std::abs(pp - pf) < 1e-3);
+
+  dynamic.integrator = turgor::TimeIntegrator::leapfrog;
+  dynamic.max_steps = 4000;
+  bool settled = false;
+  double peak = 0.0;
+  try {
+    const auto rl = turgor::relax(plain, dynamic);
+    settled = rl.converged();
+    peak = rl.peak_kinetic_energy;
+  } catch (const turgor::InstabilityError&) {
+    peak = INFINITY;  // a guard stopped it
+  }
+  MESSAGE("with the leapfrog: peak KE/E_ref " << peak << " within " << dynamic.max_steps << " steps");
+  CHECK_FALSE(settled);
+  CHECK(peak > 1e-2);
 }

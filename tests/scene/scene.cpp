@@ -157,6 +157,7 @@ permeability_factor = 0
 fresh_fire_steps = 12345
 fire_power_at_rest = true
 fluid_inertia = 3
+integrator = "predictor_leapfrog"
 [cell]
 osmosis_per_particle = false
 contraction_ratio = 0.123456789012345
@@ -192,6 +193,10 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(sc::relaxation_settings(s).fire.fluid_inertia == 3.0);
   CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(s)).fire.fluid_inertia == 1.0);
   CHECK(sc::relaxation_settings(sc::Scene{}).fire.fluid_inertia == 1.0);  // off by default
+  CHECK(s.relaxation.integrator == turgor::TimeIntegrator::predictor_leapfrog);
+  CHECK(sc::relaxation_settings(s).integrator == turgor::TimeIntegrator::predictor_leapfrog);
+  CHECK(sc::relaxation_settings(sc::Scene{}).integrator == turgor::TimeIntegrator::automatic);
+  CHECK(turgor::resolved_integrator(sc::relaxation_settings(sc::Scene{})) == turgor::TimeIntegrator::leapfrog);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);
@@ -255,6 +260,10 @@ TEST_CASE("unknown keys are refused with file, line and key") {
   CHECK(contains(error_of("[layout]\nshape = \"paper\"\n"), "'layout.shape'"));
   CHECK(contains(error_of("[cells]\n"), "'cells'"));
   CHECK(contains(error_of("[output]\ndir = \"x\"\n"), "'output.dir'"));
+  const std::string integrator = error_of("[relaxation]\nintegrator = \"euler\"\n");
+  CHECK(contains(integrator, "'relaxation.integrator'"));
+  CHECK(contains(integrator, "\"euler\""));
+  CHECK(contains(integrator, "automatic, leapfrog, predictor_leapfrog"));
 }
 
 TEST_CASE("wrong types are refused with the value and the expected type") {

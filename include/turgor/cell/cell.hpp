@@ -143,6 +143,13 @@ class BasicCell {
     typename Policies::integrator{}.step(*this, dt);
     ++steps_;
   }
+  /// One step with another integrator than the policy's (relax() with
+  /// RelaxationSettings::integrator), counted like step().
+  template <class I>
+  void step_with(const I& integrator, double dt) {
+    integrator.step(*this, dt);
+    ++steps_;
+  }
 
   // ---- state ----------------------------------------------------------------------------
   [[nodiscard]] const FluidParticles& fluid() const noexcept { return fluid_; }

@@ -2,8 +2,8 @@
 /// \file
 /// Relaxation of a cell or tissue to the equilibrium of its current state, by one of two
 /// solvers (`RelaxationSettings::solver`, docs/solver.md): `dynamic`, the time-accurate step
-/// with optional kinetic damping, or `quasi_static`, FIRE on the same step
-/// (cell/quasi_static.hpp). A quasi-static relaxation may hand a state FIRE has not settled
+/// (PredictorLeapfrog, `RelaxationSettings::integrator`) with optional kinetic damping, or
+/// `quasi_static`, FIRE on the system's own step (cell/quasi_static.hpp). A quasi-static relaxation may hand a state FIRE has not settled
 /// within `fire.steps_before_fallback` steps to the dynamic solver for the rest
 /// (FireSettings::steps_before_fallback; the programs do so in the fresh inflation only).
 ///
@@ -77,6 +77,7 @@
 #include "turgor/cell/time_step.hpp"
 #include "turgor/core/types.hpp"
 #include "turgor/core/error.hpp"
+#include "turgor/integrators/leapfrog.hpp"
 #include "turgor/protocol/guards.hpp"
 
 namespace turgor {
@@ -95,12 +96,28 @@ struct RelaxationProgress {
 
 /// Which solver relax() uses (file comment).
 enum class RelaxationSolver {
-  dynamic,       ///< the time-accurate step (Policies::integrator), optional kinetic damping
+  dynamic,       ///< the time-accurate step (RelaxationSettings::integrator), optional kinetic damping
   quasi_static,  ///< FIRE on the same step, heavier wall particles (cell/quasi_static.hpp)
 };
 
 [[nodiscard]] constexpr std::string_view name(RelaxationSolver s) noexcept {
   return s == RelaxationSolver::dynamic ? "dynamic" : "quasi_static";
+}
+
+/// What advances the system one step in relax() (RelaxationSettings::integrator).
+enum class TimeIntegrator {
+  automatic,           ///< predictor_leapfrog for the dynamic solver, leapfrog for the quasi-static one
+  leapfrog,            ///< the system's own step, Policies::integrator (Leapfrog in DefaultCellPolicies)
+  predictor_leapfrog,  ///< PredictorLeapfrog, at TimeStepLimits::stable_for_predictor()
+};
+
+[[nodiscard]] constexpr std::string_view name(TimeIntegrator i) noexcept {
+  switch (i) {
+    case TimeIntegrator::leapfrog: return "leapfrog";
+    case TimeIntegrator::predictor_leapfrog: return "predictor_leapfrog";
+    case TimeIntegrator::automatic: break;
+  }
+  return "automatic";
 }
 
 struct RelaxationSettings {
@@ -115,6 +132,16 @@ struct RelaxationSettings {
   double fixed_dt = 0.0;                ///< if > 0, use this dt and never update it [s]
   std::size_t kinetic_damping_interval = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
   RelaxationSolver solver = RelaxationSolver::dynamic;
+  /// The step. The leapfrog half-kicks the continuity density with the rate of the last
+  /// evaluation, which saw the half-kicked velocity: for the density and the velocity of an
+  /// acoustic mode that is forward Euler, whose amplitude grows by sqrt(1 + (omega dt)^2) per
+  /// step at any dt (tests/integrators/leapfrog.cpp). Only the viscosity and the density
+  /// diffusion hold it, and with K = 60 MPa they do not in a dried cell, where the dynamic
+  /// solver ran into a pressure oscillation of several MPa. FIRE's resets keep it in check.
+  /// The predictor leapfrog's growth is O((omega dt)^4) per step, and the dynamic solver settles
+  /// dried cells with it (docs/solver.md, "The leapfrog's density"). `automatic` keeps
+  /// the quasi-static solver, and FIRE's fallback to the dynamic one, on the system's own step.
+  TimeIntegrator integrator = TimeIntegrator::automatic;
   /// Residual criterion (cell/quasi_static.hpp): converged when the rms force residual is
   /// below this, the pressure balance below `pressure_tolerance` and KE/E_ref below
   /// `kinetic_energy_tolerance`. 0 selects the area-drift criterion instead (dynamic only).
@@ -184,6 +211,7 @@ struct RelaxationReport {
   double kinetic_energy = 0.0;  ///< KE / E_ref
   std::size_t kinetic_damping_resets = 0;  ///< velocity resets by kinetic damping
   RelaxationSolver solver = RelaxationSolver::dynamic;
+  TimeIntegrator integrator = TimeIntegrator::leapfrog;  ///< the step used (never automatic)
   std::size_t fire_resets = 0;   ///< quasi-static: FIRE's velocity resets (P <= 0)
   std::size_t move_capped = 0;   ///< quasi-static: steps shortened by FIRE's move cap
   double wall_inertia = 1.0;     ///< quasi-static: the wall-inertia factor used
@@ -425,6 +453,12 @@ class QuasiStaticScope {
   return s;
 }
 
+/// The integrator `s` asks for, with `automatic` resolved by its solver.
+[[nodiscard]] constexpr TimeIntegrator resolved_integrator(const RelaxationSettings& s) noexcept {
+  if (s.integrator != TimeIntegrator::automatic) return s.integrator;
+  return s.solver == RelaxationSolver::dynamic ? TimeIntegrator::predictor_leapfrog : TimeIntegrator::leapfrog;
+}
+
 namespace detail {
 /// relax() with one solver throughout (no FIRE fallback).
 template <class CellT>
@@ -434,6 +468,12 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   const double e_ref = reference_energy(cell);
   RelaxationReport r;
   r.solver = s.solver;
+  const bool predictor = resolved_integrator(s) == TimeIntegrator::predictor_leapfrog;
+  r.integrator = predictor ? TimeIntegrator::predictor_leapfrog : TimeIntegrator::leapfrog;
+  const auto stable_step = [&] {
+    const TimeStepLimits l = cell.time_step_limits();
+    return predictor ? l.stable_for_predictor() : l.stable();
+  };
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
@@ -448,7 +488,7 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   detail::Fire fire(s.fire);
   std::deque<double> areas;  // area at each check, newest last
   const std::size_t window_checks = s.window_steps / s.check_interval;
-  double dt_stable = s.fixed_dt > 0.0 ? s.fixed_dt : cell.time_step_limits().stable();
+  double dt_stable = s.fixed_dt > 0.0 ? s.fixed_dt : stable_step();
   double dt = quasi_static ? dt_stable : s.fixed_dt > 0.0 ? s.fixed_dt : s.dt_factor * dt_stable;
   r.min_dt = dt;
   areas.push_back(std::abs(cell.polygon_area()));
@@ -461,7 +501,7 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
       break;
     }
     if (s.fixed_dt <= 0.0 && n % s.dt_update_interval == 0) {
-      dt_stable = cell.time_step_limits().stable();
+      dt_stable = stable_step();
       if (!quasi_static) dt = r.dt_scale * s.dt_factor * dt_stable;
     }
     if (quasi_static) {
@@ -470,7 +510,10 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
     }
     r.min_dt = std::min(r.min_dt, dt);
     try {
-      cell.step(dt);
+      if (predictor)
+        cell.step_with(PredictorLeapfrog{}, dt);
+      else
+        cell.step(dt);
     } catch (const InstabilityError& e) {
       detail::rethrow_with_step(cell, n, dt, e);
     }
@@ -608,6 +651,7 @@ RelaxationReport relax(CellT& cell, const RelaxationSettings& s = {}, std::stop_
   if (a.status != RelaxationStatus::step_cap) return a;
   RelaxationSettings rest = s;
   rest.solver = RelaxationSolver::dynamic;
+  rest.integrator = resolved_integrator(s);  // the quasi-static solver's step goes on
   rest.max_steps = s.max_steps - a.steps;
   rest.min_steps = s.min_steps > a.steps ? s.min_steps - a.steps : 0;
   if (s.observer)  // steps counted from the start of the state

@@ -91,6 +91,14 @@ struct TimeStepLimits {
   [[nodiscard]] double stable() const noexcept {
     return std::min({acoustic, viscous, wall_spring, dashpot, contact, osmosis, force});
   }
+  /// The stable step of PredictorLeapfrog: the limits of the damping and decay terms
+  /// (viscous, dashpot, osmosis) halved. The predictor's rates at the end of a step are
+  /// those of the predicted values, which the next step kicks with; for a first-order field
+  /// that decays at rate lambda this is stable for lambda dt < 1, half the leapfrog's 2, and
+  /// the osmosis and dashpot limits sit at lambda dt = 1 (tests/integrators/leapfrog.cpp).
+  [[nodiscard]] double stable_for_predictor() const noexcept {
+    return std::min({acoustic, 0.5 * viscous, wall_spring, 0.5 * dashpot, contact, 0.5 * osmosis, force});
+  }
   /// Name of the term that sets the stable step.
   [[nodiscard]] std::string_view limiting() const noexcept {
     const double s = stable();

@@ -57,9 +57,10 @@ inline constexpr double apple_fresh_stretch = 1.10;
   // the tissues reached 4.0-10.6 % (carrot 5.7 % once the valve shared its outflow by mass), in
   // light particles of the layer next to the wall; at 60 MPa they stay at 0.3-1.1 %. 20 MPa
   // was measured on the coarse carrot study only (4.2 %). The cost: the acoustic step (2.4 ns
-  // at 96) now sets dt in the fresh cell, and the fresh inflation takes about 3x the steps; the
-  // time-accurate (dynamic) solver did not settle in the dried states tried at 48 wall
-  // particles, the quasi-static one the programs use does.
+  // at 96) now sets dt in the fresh cell, and the fresh inflation takes about 3x the steps. With
+  // the leapfrog the time-accurate (dynamic) solver did not settle in the dried states tried at
+  // 48 wall particles; with the predictor leapfrog, its step since version 0.14, it does
+  // (docs/solver.md, "The leapfrog's density").
   p.compression_modulus = 60.0e6;
   // FOUND (qualitative): "higher viscosity compared to water"; 0.05 Pa s chosen (TRIAL).
   p.viscosity = 0.05;

@@ -155,10 +155,14 @@ Result classify(std::string name, Body&& body) {
   return r;
 }
 
+/// The cases' outcomes (docs/extremes.md) are those of the dynamic solver on the leapfrog, the
+/// dynamic solver's step until version 0.14, and they stay on it; the predictor leapfrog, its
+/// step since, halves the osmosis limit that sets dt in "K x 10" (docs/solver.md).
 inline turgor::RelaxationSettings settings(std::size_t max_steps, double dt_factor = 1.0) {
   turgor::RelaxationSettings s;
   s.max_steps = max_steps;
   s.dt_factor = dt_factor;
+  s.integrator = turgor::TimeIntegrator::leapfrog;
   return s;
 }
 

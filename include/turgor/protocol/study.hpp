@@ -134,7 +134,7 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                             "kinetic_damping_resets", "wall_inertia", "min_dt_ns",
                             "permeability_factor", "static_force_residual", "rest_checks",
                             "fire_steps_before_fallback", "static_wall_force_residual",
-                            "static_fluid_force_residual", "static_pressure_spread"});
+                            "static_fluid_force_residual", "static_pressure_spread", "integrator"});
   protocol.on_state = [&](const std::string& what, const StateOutcome& o) {
     const bool is_fresh = what.ends_with(" fresh");
     ++result.done_states;
@@ -155,7 +155,8 @@ StudyOutcome run_study(const StudyPlan& plan, const Method& method, std::stop_to
                          measured(static_cast<std::uint64_t>(rr.fire_steps_before_fallback)),
                          measured(rr.static_residuals.wall_force),
                          measured(rr.static_residuals.fluid_force),
-                         measured(rr.static_residuals.pressure_spread)});
+                         measured(rr.static_residuals.pressure_spread),
+                         o.loaded ? std::string() : std::string(name(rr.integrator))});
     relaxations.write(out / "relaxations.csv");
     if (o.loaded) {
       plan.log("    " + what + ": resumed from " + o.checkpoint.string() + "\n");

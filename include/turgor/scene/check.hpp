@@ -113,6 +113,7 @@ inline void validate(const Scene& s, std::string_view source_name = "scene") {
 [[nodiscard]] inline RelaxationSettings relaxation_settings(const Scene& s) {
   RelaxationSettings r;
   r.solver = s.relaxation.solver;
+  r.integrator = s.relaxation.integrator;
   r.max_steps = static_cast<std::size_t>(s.relaxation.max_steps);
   r.force_tolerance = s.relaxation.force_tolerance;
   r.pressure_tolerance = s.relaxation.pressure_tolerance;

@@ -273,6 +273,14 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
                "unknown solver " + detail::quote(r.string(*v, "relaxation.solver")) + "; valid: quasi_static, dynamic");
       s.relaxation.solver = *sv;
     }
+    if (const toml::node* v = relaxation->get("integrator")) {
+      const auto iv = integrator_from_name(r.string(*v, "relaxation.integrator"));
+      if (!iv)
+        r.fail(*v, "relaxation.integrator",
+               "unknown integrator " + detail::quote(r.string(*v, "relaxation.integrator")) +
+                   "; valid: automatic, leapfrog, predictor_leapfrog");
+      s.relaxation.integrator = *iv;
+    }
   }
   if (cell) r.only_known(*cell, "cell");
   const toml::table* tissue = nullptr;

@@ -26,6 +26,7 @@ namespace detail {
   if (k == "output.directory") return quote(s.output.directory);
   if (k == "output.figures") return s.output.figures ? "true" : "false";
   if (k == "relaxation.solver") return quote(name(s.relaxation.solver));
+  if (k == "relaxation.integrator") return quote(name(s.relaxation.integrator));
   if (k == "layout.kind") return quote(name(s.layout.kind));
   if (k == "layout.rows") return std::to_string(s.layout.rows);
   if (k == "layout.columns") return std::to_string(s.layout.columns);

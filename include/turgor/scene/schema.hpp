@@ -93,6 +93,12 @@ enum class Resolution { coarse, paper, fine };
   if (s == "dynamic") return RelaxationSolver::dynamic;
   return std::nullopt;
 }
+[[nodiscard]] constexpr std::optional<TimeIntegrator> integrator_from_name(std::string_view s) noexcept {
+  if (s == "automatic") return TimeIntegrator::automatic;
+  if (s == "leapfrog") return TimeIntegrator::leapfrog;
+  if (s == "predictor_leapfrog") return TimeIntegrator::predictor_leapfrog;
+  return std::nullopt;
+}
 [[nodiscard]] constexpr std::optional<Resolution> resolution_from_name(std::string_view s) noexcept {
   if (s == "coarse") return Resolution::coarse;
   if (s == "paper") return Resolution::paper;
@@ -119,6 +125,8 @@ struct LayoutSection {
 struct RelaxationSection {
   /// The solver of every equilibrium state: quasi-static (FIRE) by default in every program.
   RelaxationSolver solver = quasi_static_settings().solver;
+  /// The step of either solver (RelaxationSettings::integrator): automatic by default.
+  TimeIntegrator integrator = quasi_static_settings().integrator;
   std::int64_t max_steps = static_cast<std::int64_t>(RelaxationSettings{}.max_steps);
   std::int64_t kinetic_damping = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
   /// The residual criterion of both solvers (cell/quasi_static.hpp); 0 selects the area drift
@@ -275,7 +283,7 @@ struct KeyDoc {
   std::string_view more = {};   ///< what docs/scene.md adds to it
 };
 /// Every such key, in printing order. `resolution` is read, never printed (its line is a comment).
-inline constexpr std::array<KeyDoc, 13> other_keys{{
+inline constexpr std::array<KeyDoc, 14> other_keys{{
     {"", "material", "string",
      "preset the [cell] and [tissue] values start from: apple | potato | carrot | grape"},
     {"", "method", "string", "drying reading: water_content (default) | osmotic | fixed_mass"},
@@ -286,7 +294,11 @@ inline constexpr std::array<KeyDoc, 13> other_keys{{
     {"output", "directory", "string", "output folder (created)", "Not empty"},
     {"output", "figures", "boolean", "draw the matplotlib figures"},
     {"relaxation", "solver", "string",
-     "quasi_static (FIRE, default) | dynamic (time-accurate leapfrog with kinetic damping)"},
+     "quasi_static (FIRE, default) | dynamic (time-accurate, with kinetic damping)"},
+    {"relaxation", "integrator", "string",
+     "the step: automatic (default: predictor_leapfrog for the dynamic solver, leapfrog for FIRE) | leapfrog | predictor_leapfrog",
+     "The leapfrog is forward Euler for the density and the velocity of an acoustic mode; the dynamic solver settles "
+     "dried cells at 60 MPa only with the predictor leapfrog, which FIRE can use too (docs/solver.md, \"The leapfrog's density\")"},
     {"layout", "kind", "string",
      "paper (the 23-cell tissue) | block (rows x columns) | positions (the list below)"},
     {"layout", "rows", "integer", "block only: rows, [1, 1000]", "At most 10000 cells"},

@@ -93,6 +93,13 @@ class BasicTissue {
     Integrator{}.step(*this, dt);
     ++steps_;
   }
+  /// One step with another integrator than the policy's (relax() with
+  /// RelaxationSettings::integrator), counted like step().
+  template <class I>
+  void step_with(const I& integrator, double dt) {
+    integrator.step(*this, dt);
+    ++steps_;
+  }
 
   // ---- access ------------------------------------------------------------------------
   [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
