@@ -273,7 +273,9 @@ inline turgor::io::CheckpointMetadata fingerprint(const std::string& case_name, 
                 c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps);
   // "criterion": points judged before version 0.7 were not confirmed at rest (docs/solver.md).
   return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf},
-          {"criterion", std::string(turgor::criterion_name(settings_for(c, max_steps)))}};
+          {"criterion", std::string(turgor::criterion_name(settings_for(c, max_steps)))},
+          // the step: before version 0.14 the dynamic solver stepped with the leapfrog
+          {"integrator", std::string(turgor::name(turgor::resolved_integrator(settings_for(c, max_steps))))}};
 }
 
 struct Row {

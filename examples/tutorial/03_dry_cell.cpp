@@ -4,7 +4,8 @@
 // state's turgor, osmotic potential and wall contraction, and a second relaxation finds the
 // new equilibrium. Every shape ratio is taken against the fresh reference. The relaxations use
 // the programs' quasi-static solver, FIRE (docs/solver.md); the time-accurate default,
-// RelaxationSettings{}, reaches the same states in other steps.
+// RelaxationSettings{} (the predictor leapfrog), settles them too, at equilibria that
+// docs/solver.md compares with FIRE's.
 #include <iostream>
 
 #include <turgor/cell/cell.hpp>

@@ -20,10 +20,11 @@ struct Outcome {
 /// these levers were measured: its dt paths differ by their first-order error and so span the
 /// path dependence. With the predictor leapfrog (the dynamic solver's step since version 0.14)
 /// the three dt paths agree to 2.5e-5 in A/A0, so they no longer span it, and the 4x wall
-/// inertia lands 3.6e-4 from them and kinetic damping 7e-5, both well inside the 1e-3 below.
-turgor::RelaxationSettings tight() {
+/// inertia lands 3.6e-4 from them and kinetic damping 7e-5, inside the 1e-3 below (the last
+/// test).
+turgor::RelaxationSettings tight(turgor::TimeIntegrator integrator = turgor::TimeIntegrator::leapfrog) {
   turgor::RelaxationSettings s;
-  s.integrator = turgor::TimeIntegrator::leapfrog;
+  s.integrator = integrator;
   s.area_drift_tolerance = 0.1 * turgor::RelaxationSettings{}.area_drift_tolerance;
   s.kinetic_energy_tolerance = 0.1 * turgor::RelaxationSettings{}.kinetic_energy_tolerance;
   return s;
@@ -33,12 +34,13 @@ turgor::RelaxationSettings tight() {
 /// 9.4 ns), so more wall inertia has little to gain; measured so, the 4x-inertia state lands at
 /// A/A0 0.67064 against plain paths 0.67101-0.67133, 5e-5 outside the envelope below, the
 /// path spread itself. These tests keep the fluid at 6 MPa, where the wall sets dt.
-Outcome osmotic_state(double inertia_scale, double dt_factor = 1.0, std::size_t kinetic_damping = 0) {
+Outcome osmotic_state(double inertia_scale, double dt_factor = 1.0, std::size_t kinetic_damping = 0,
+                      turgor::TimeIntegrator integrator = turgor::TimeIntegrator::leapfrog) {
   turgor::CellParameters p = turgor::materials::apple(48);
   p.compression_modulus = 6.0e6;
   p.wall_inertia_scale = inertia_scale;
   turgor::Cell c(p);
-  turgor::RelaxationSettings s = tight();
+  turgor::RelaxationSettings s = tight(integrator);
   s.dt_factor = dt_factor;
   (void)turgor::relax(c, s);
   c.set_fresh_reference();
@@ -102,4 +104,19 @@ TEST_CASE("kinetic damping: a round osmotic state moves no more than another pat
           << " steps; with kinetic damping every 10 steps " << damped.area_ratio << " in " << damped.steps
           << " steps; the plain paths span " << paths.low << " - " << paths.high);
   CHECK(paths.holds(damped.area_ratio));
+}
+
+// The same levers on the predictor leapfrog, the dynamic solver's step since version 0.14. Its
+// dt paths agree to a few 1e-5, so they do not span the path dependence that the levers'
+// change of path brings; they are held to the 1e-3 the comment above names.
+TEST_CASE("with the predictor leapfrog, wall inertia x 4 and kinetic damping move the round osmotic state by < 1e-3") {
+  constexpr auto predictor = turgor::TimeIntegrator::predictor_leapfrog;
+  const Outcome plain = osmotic_state(1.0, 1.0, 0, predictor);
+  const Outcome scaled = osmotic_state(4.0, 1.0, 0, predictor);
+  const Outcome damped = osmotic_state(1.0, 1.0, 10, predictor);
+  MESSAGE("predictor leapfrog: A/A0 " << plain.area_ratio << " (" << plain.steps << " steps); 4x wall inertia "
+                                      << scaled.area_ratio << " (" << scaled.steps << "); kinetic damping "
+                                      << damped.area_ratio << " (" << damped.steps << ")");
+  CHECK(std::abs(scaled.area_ratio - plain.area_ratio) < 1e-3);
+  CHECK(std::abs(damped.area_ratio - plain.area_ratio) < 1e-3);
 }

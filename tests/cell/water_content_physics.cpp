@@ -244,15 +244,19 @@ TEST_CASE("the dynamic solver settles a dried cell at K = 60 MPa with the predic
   CHECK(std::abs(ap - af) < 1e-3);
   CHECK(std::abs(pp - pf) < 1e-3);
 
+  MESSAGE("with the predictor leapfrog: peak KE/E_ref " << rp.peak_kinetic_energy);
+  CHECK(rp.peak_kinetic_energy < 1e-2);
+  // The leapfrog gets twice the predictor's steps; its kinetic energy passes 1e-2 within 1,000.
   dynamic.integrator = turgor::TimeIntegrator::leapfrog;
-  dynamic.max_steps = 4000;
+  dynamic.max_steps = 2 * rp.steps;
   bool settled = false;
   double peak = 0.0;
   try {
     const auto rl = turgor::relax(plain, dynamic);
     settled = rl.converged();
     peak = rl.peak_kinetic_energy;
-  } catch (const turgor::InstabilityError&) {
+  } catch (const turgor::InstabilityError& e) {
+    MESSAGE("with the leapfrog: " << e.what());
     peak = INFINITY;  // a guard stopped it
   }
   MESSAGE("with the leapfrog: peak KE/E_ref " << peak << " within " << dynamic.max_steps << " steps");

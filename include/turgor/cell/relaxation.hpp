@@ -136,8 +136,9 @@ struct RelaxationSettings {
   /// evaluation, which saw the half-kicked velocity: for the density and the velocity of an
   /// acoustic mode that is forward Euler, whose amplitude grows by sqrt(1 + (omega dt)^2) per
   /// step at any dt (tests/integrators/leapfrog.cpp). Only the viscosity and the density
-  /// diffusion hold it, and with K = 60 MPa they do not in a dried cell, where the dynamic
-  /// solver ran into a pressure oscillation of several MPa. FIRE's resets keep it in check.
+  /// diffusion hold it, and with K = 60 MPa they did not in most dried states: a free cell ran
+  /// into a pressure oscillation of several MPa, the coarse study into its step cap in four
+  /// of eight. FIRE, which settles them, resets the motion whenever the power turns negative.
   /// The predictor leapfrog's growth is O((omega dt)^4) per step, and the dynamic solver settles
   /// dried cells with it (docs/solver.md, "The leapfrog's density"). `automatic` keeps
   /// the quasi-static solver, and FIRE's fallback to the dynamic one, on the system's own step.
