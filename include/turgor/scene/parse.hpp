@@ -56,6 +56,16 @@ class Reader {
   [[noreturn]] void fail(const toml::node& n, std::string_view key, const std::string& what) const {
     detail::fail(source_, location(n), key, what);
   }
+  /// The value of a string key that names one of a set (`from_name` maps a name to it or to
+  /// nullopt). Any other name fails, naming the key, the value and `valid`.
+  template <class FromName>
+  [[nodiscard]] auto named(const toml::node& n, std::string_view key, std::string_view what, FromName from_name,
+                           std::string_view valid) const {
+    const std::string text = string(n, key);
+    const auto v = from_name(text);
+    if (!v) fail(n, key, "unknown " + std::string(what) + " " + quote(text) + "; valid: " + std::string(valid));
+    return *v;
+  }
   [[nodiscard]] static Location location(const toml::node& n) {
     return {n.source().begin.line, n.source().begin.column};
   }
@@ -234,20 +244,13 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
   if (const toml::node* n = root.get("cell")) cell = &r.table(*n, "cell");
   std::optional<Resolution> resolution;
   if (const toml::node* n = root.get("resolution")) {
-    resolution = resolution_from_name(r.string(*n, "resolution"));
-    if (!resolution)
-      r.fail(*n, "resolution", "unknown resolution " + detail::quote(r.string(*n, "resolution")) +
-                                   "; valid: coarse (48 wall particles), paper (96), fine (192)");
+    resolution = r.named(*n, "resolution", "resolution", resolution_from_name,
+                         "coarse (48 wall particles), paper (96), fine (192)");
     s.cell.wall_particles = wall_particles(*resolution);
     r.note("resolution", *n);
   }
-  if (const toml::node* n = root.get("method")) {
-    const auto m = method_from_name(r.string(*n, "method"));
-    if (!m)
-      r.fail(*n, "method",
-             "unknown method " + detail::quote(r.string(*n, "method")) + "; valid: water_content, osmotic, fixed_mass");
-    s.method = *m;
-  }
+  if (const toml::node* n = root.get("method"))
+    s.method = r.named(*n, "method", "method", method_from_name, "water_content, osmotic, fixed_mass");
   if (const toml::node* n = root.get("states")) {
     s.states = r.numbers(*n, "states");
     r.note("states", *n);
@@ -266,21 +269,11 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
   if (const toml::node* n = root.get("relaxation")) {
     relaxation = &r.table(*n, "relaxation");
     r.only_known(*relaxation, "relaxation");
-    if (const toml::node* v = relaxation->get("solver")) {
-      const auto sv = solver_from_name(r.string(*v, "relaxation.solver"));
-      if (!sv)
-        r.fail(*v, "relaxation.solver",
-               "unknown solver " + detail::quote(r.string(*v, "relaxation.solver")) + "; valid: quasi_static, dynamic");
-      s.relaxation.solver = *sv;
-    }
-    if (const toml::node* v = relaxation->get("integrator")) {
-      const auto iv = integrator_from_name(r.string(*v, "relaxation.integrator"));
-      if (!iv)
-        r.fail(*v, "relaxation.integrator",
-               "unknown integrator " + detail::quote(r.string(*v, "relaxation.integrator")) +
-                   "; valid: automatic, leapfrog, predictor_leapfrog");
-      s.relaxation.integrator = *iv;
-    }
+    if (const toml::node* v = relaxation->get("solver"))
+      s.relaxation.solver = r.named(*v, "relaxation.solver", "solver", solver_from_name, "quasi_static, dynamic");
+    if (const toml::node* v = relaxation->get("integrator"))
+      s.relaxation.integrator = r.named(*v, "relaxation.integrator", "integrator", integrator_from_name,
+                                        "automatic, leapfrog, predictor_leapfrog");
   }
   if (cell) r.only_known(*cell, "cell");
   const toml::table* tissue = nullptr;
@@ -307,14 +300,8 @@ inline void read_fields(Reader& r, Scene& s, std::initializer_list<SectionTables
     // A layout that cannot be built is reported at its positions, else its kind, else [layout].
     const toml::node* blame = t.get("positions") ? t.get("positions") : t.get("kind");
     r.note("layout", blame ? *blame : *n);
-    if (const toml::node* v = t.get("kind")) {
-      const auto k = layout_kind_from_name(r.string(*v, "layout.kind"));
-      if (!k)
-        r.fail(*v, "layout.kind",
-               "unknown layout kind " + detail::quote(r.string(*v, "layout.kind")) +
-                   "; valid: paper, block, positions");
-      s.layout.kind = *k;
-    }
+    if (const toml::node* v = t.get("kind"))
+      s.layout.kind = r.named(*v, "layout.kind", "layout kind", layout_kind_from_name, "paper, block, positions");
     if (const toml::node* v = t.get("rows"))
       s.layout.rows = static_cast<int>(r.integer(*v, "layout.rows", 1, 1000));
     if (const toml::node* v = t.get("columns"))
