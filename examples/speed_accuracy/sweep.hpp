@@ -271,11 +271,12 @@ inline turgor::io::CheckpointMetadata fingerprint(const std::string& case_name, 
   std::snprintf(buf, sizeof buf, "n_w %d kernel %s dt %.17g K %.17g tol %.17g kd %d cont %d wi %.17g relax %s max_steps %zu",
                 c.wall_particles, c.kernel.c_str(), c.dt_factor, c.k_scale, c.tolerance_scale, c.kinetic_damping ? 1 : 0,
                 c.continuation ? 1 : 0, c.wall_inertia, std::string(turgor::name(c.relaxation)).c_str(), max_steps);
+  const turgor::RelaxationSettings s = settings_for(c, max_steps);
   // "criterion": points judged before version 0.7 were not confirmed at rest (docs/solver.md).
   return {{"format", "speed_accuracy 1"}, {"case", case_name}, {"point", pt.setting + "=" + pt.value}, {"config", buf},
-          {"criterion", std::string(turgor::criterion_name(settings_for(c, max_steps)))},
+          {"criterion", std::string(turgor::criterion_name(s))},
           // the step: before version 0.14 the dynamic solver stepped with the leapfrog
-          {"integrator", std::string(turgor::name(turgor::resolved_integrator(settings_for(c, max_steps))))}};
+          {"integrator", std::string(turgor::name(turgor::resolved_integrator(s)))}};
 }
 
 struct Row {

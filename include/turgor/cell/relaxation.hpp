@@ -469,8 +469,8 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   const double e_ref = reference_energy(cell);
   RelaxationReport r;
   r.solver = s.solver;
-  const bool predictor = resolved_integrator(s) == TimeIntegrator::predictor_leapfrog;
-  r.integrator = predictor ? TimeIntegrator::predictor_leapfrog : TimeIntegrator::leapfrog;
+  r.integrator = resolved_integrator(s);
+  const bool predictor = r.integrator == TimeIntegrator::predictor_leapfrog;
   const auto stable_step = [&] {
     const TimeStepLimits l = cell.time_step_limits();
     return predictor ? l.stable_for_predictor() : l.stable();

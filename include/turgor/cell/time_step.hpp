@@ -88,16 +88,16 @@ struct TimeStepLimits {
   }
 
   /// The smallest limit [s].
-  [[nodiscard]] double stable() const noexcept {
-    return std::min({acoustic, viscous, wall_spring, dashpot, contact, osmosis, force});
-  }
+  [[nodiscard]] double stable() const noexcept { return stable_with_damping_scaled(1.0); }
   /// The stable step of PredictorLeapfrog: the limits of the damping and decay terms
   /// (viscous, dashpot, osmosis) halved. The predictor's rates at the end of a step are
   /// those of the predicted values, which the next step kicks with; for a first-order field
   /// that decays at rate lambda this is stable for lambda dt < 1, half the leapfrog's 2, and
   /// the osmosis and dashpot limits sit at lambda dt = 1 (tests/integrators/leapfrog.cpp).
-  [[nodiscard]] double stable_for_predictor() const noexcept {
-    return std::min({acoustic, 0.5 * viscous, wall_spring, 0.5 * dashpot, contact, 0.5 * osmosis, force});
+  [[nodiscard]] double stable_for_predictor() const noexcept { return stable_with_damping_scaled(0.5); }
+  /// The smallest limit with those of the damping and decay terms times `f`.
+  [[nodiscard]] double stable_with_damping_scaled(double f) const noexcept {
+    return std::min({acoustic, f * viscous, wall_spring, f * dashpot, contact, f * osmosis, force});
   }
   /// Name of the term that sets the stable step.
   [[nodiscard]] std::string_view limiting() const noexcept {
