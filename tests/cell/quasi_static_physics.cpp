@@ -234,7 +234,7 @@ TEST_CASE("quasi-static settings are refused by name") {
   s = settings(turgor::RelaxationSolver::quasi_static);
   s.fire.dissipation = 2.0;
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.dissipation"), turgor::ParameterError);
-  for (const double bad : {0.5, 2000.0}) {
+  for (const double bad : {0.005, 2000.0}) {
     s = settings(turgor::RelaxationSolver::quasi_static);
     s.fire.fluid_damping = bad;
     CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fire.fluid_damping"), turgor::ParameterError);
@@ -257,7 +257,10 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   CHECK(c.time_step_limits().viscous == doctest::Approx(viscous / 20.0).epsilon(1e-12));
   c.set_fluid_damping(1.0);
   CHECK(c.time_step_limits().viscous == viscous);
-  CHECK_THROWS_WITH_AS(c.set_fluid_damping(0.5), doctest::Contains("fluid damping factor"), turgor::ParameterError);
+  CHECK_THROWS_WITH_AS(c.set_fluid_damping(0.005), doctest::Contains("fluid damping factor"), turgor::ParameterError);
+  c.set_fluid_damping(turgor::min_fluid_damping);  // the lower end of the range is allowed
+  CHECK(c.time_step_limits().viscous == doctest::Approx(viscous / turgor::min_fluid_damping).epsilon(1e-12));
+  c.set_fluid_damping(1.0);
 
   // A taut dried state, where the equilibrium is unique: the same area with the viscosity x 5
   // while relaxing as with the model's, to the yardstick of the solver tests above (the
@@ -283,12 +286,42 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   CHECK(std::abs(area_ratio(q5) - area_ratio(q1)) < 1e-3);
   CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
   // Judged at rest (RelaxationSettings::confirm_at_rest), the more viscous fluid creeps to
-  // its equilibrium more slowly: measured 164,800 steps against 44,250 (docs/solver.md). Before
-  // the check at rest, x 5 stopped earlier with the flow unfinished. A cost, not a property, so
+  // its equilibrium more slowly: measured 171,800 steps against 44,300 (164,800 against
+  // 44,250 before version 0.14 relaxed the fresh cell on the predictor leapfrog). Before the
+  // check at rest, x 5 stopped earlier with the flow unfinished. A cost, not a property, so
   // it is reported, not checked.
   MESSAGE("steps: x 1 " << r1.steps << ", x 5 " << r5.steps);
   CHECK(q5.fluid_damping() == 1.0);
   CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+}
+
+TEST_CASE("fluid damping below 1 on the predictor leapfrog: the same taut equilibrium; the scope is undone") {
+  // The viscosity x 0.1 while FIRE relaxes on the predictor leapfrog (the setting that cut the
+  // coarse apple study's dried-state steps, docs/solver.md "The residual at rest, and the
+  // fluid's creep"). The viscosity vanishes at rest, so the taut state's area and pressure
+  // must be those of the model's viscosity on the same integrator, to the bounds of the x 5
+  // test above. On the leapfrog a lower viscosity is allowed too, but there it holds the
+  // density's growth (docs/solver.md, "The leapfrog's density"), so it is not tested here.
+  const turgor::WaterContentDrying method{};
+  turgor::Cell q1 = fresh_cell();
+  turgor::Cell q01 = fresh_cell();
+  turgor::prepare_dried_state(q1, 0.6, method);
+  turgor::prepare_dried_state(q01, 0.6, method);
+  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
+  s.integrator = turgor::TimeIntegrator::predictor_leapfrog;
+  const auto r1 = turgor::relax(q1, s);
+  s.fire.fluid_damping = 0.1;
+  const auto r01 = turgor::relax(q01, s);
+  REQUIRE(r1.converged());
+  REQUIRE(r01.converged());
+  INFO("x1: A/A0 " << area_ratio(q1) << " P " << q1.mean_pressure() << " steps " << r1.steps << "; x0.1: A/A0 "
+                   << area_ratio(q01) << " P " << q01.mean_pressure() << " steps " << r01.steps);
+  CHECK(std::abs(area_ratio(q01) - area_ratio(q1)) < 1e-3);
+  CHECK(std::abs(q01.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
+  CHECK(r01.static_residuals.force < s.force_tolerance);  // judged at rest, as every state
+  MESSAGE("steps on the predictor leapfrog: viscosity x 1 " << r1.steps << ", x 0.1 " << r01.steps);
+  CHECK(q01.fluid_damping() == 1.0);
+  CHECK(q01.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
 }
 
 TEST_CASE("fluid inertia: the forces and residuals as they were, the accelerations and the fluid's step limits follow it") {
@@ -848,4 +881,12 @@ TEST_CASE("FIRE's step budget: the dynamic solver goes on from where FIRE stoppe
   CHECK(turgor::quasi_static_settings().fire.steps_before_fallback == 0);
   CHECK(turgor::fresh_inflation_settings(turgor::quasi_static_settings()).fire.steps_before_fallback == 200000);
   CHECK(turgor::fresh_inflation_settings(turgor::RelaxationSettings{}).fire.steps_before_fallback == 0);  // FIRE alone
+  // The fresh inflation takes FIRE on the leapfrog whatever the dried states' integrator; the
+  // dynamic solver keeps the one it was given.
+  turgor::RelaxationSettings pred = turgor::quasi_static_settings();
+  pred.integrator = turgor::TimeIntegrator::predictor_leapfrog;
+  CHECK(turgor::resolved_integrator(turgor::fresh_inflation_settings(pred)) == turgor::TimeIntegrator::leapfrog);
+  pred.solver = turgor::RelaxationSolver::dynamic;
+  pred.integrator = turgor::TimeIntegrator::leapfrog;
+  CHECK(turgor::resolved_integrator(turgor::fresh_inflation_settings(pred)) == turgor::TimeIntegrator::leapfrog);
 }

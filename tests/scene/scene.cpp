@@ -315,9 +315,9 @@ TEST_CASE("values out of range are refused with file, line, key, value and range
   CHECK(contains(fr, "[0, 1]"));
   CHECK(contains(error_of("[relaxation]\nmax_steps = 0\n"), "[1, 100000000]"));
   CHECK(contains(error_of("[relaxation]\narea_drift_tolerance = 0\n"), "(0, inf)"));
-  const std::string fd = error_of("[relaxation]\nfluid_damping = 0.5\n");
+  const std::string fd = error_of("[relaxation]\nfluid_damping = 0.005\n");
   CHECK(contains(fd, "'relaxation.fluid_damping'"));
-  CHECK(contains(fd, "[1, 1000]"));
+  CHECK(contains(fd, "[0.01, 1000]"));
   for (const char* bad : {"0.5", "20"}) {
     const std::string fi = error_of(std::string("[relaxation]\nfluid_inertia = ") + bad + "\n");
     CHECK(contains(fi, "'relaxation.fluid_inertia'"));

@@ -203,13 +203,13 @@ class BasicCell {
   }
   [[nodiscard]] double dissipation() const noexcept { return dissipation_; }
 
-  /// Multiplies the fluid's viscosity (A.11) by `factor` in [1, max_fluid_damping], on top of
-  /// set_dissipation, and its stable-step limit with it. Like the dissipation it vanishes at
-  /// rest (though the continuity density remembers the path it shaped, docs/solver.md); the
-  /// quasi-static solver raises it while it relaxes (FireSettings::fluid_damping) and puts it
-  /// back at the end. Not part of a checkpoint: save at 1.
+  /// Multiplies the fluid's viscosity (A.11) by `factor` in [min_fluid_damping,
+  /// max_fluid_damping], on top of set_dissipation, and its stable-step limit with it. Like the
+  /// dissipation it vanishes at rest (though the continuity density remembers the path it
+  /// shaped, docs/solver.md); the quasi-static solver sets it while it relaxes
+  /// (FireSettings::fluid_damping) and puts it back at the end. Not part of a checkpoint: save at 1.
   void set_fluid_damping(double factor) {
-    detail::require_in_closed("fluid damping factor", factor, 1.0, max_fluid_damping);
+    detail::require_in_closed("fluid damping factor", factor, min_fluid_damping, max_fluid_damping);
     fluid_damping_ = factor;
   }
   [[nodiscard]] double fluid_damping() const noexcept { return fluid_damping_; }

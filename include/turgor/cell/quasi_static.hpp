@@ -236,15 +236,20 @@ struct FireSettings {
   /// kept the force residual near 3e-3 for 100k steps, and a heavier-walled cell found another
   /// equilibrium (docs/solver.md).
   double dissipation = 1.0;
-  /// Factor on the fluid's viscosity (A.11) alone while relaxing, in [1, max_fluid_damping]. At
-  /// rest the viscosity vanishes, so the equilibrium's forces do not depend on it (the
-  /// continuity density's path memory does, a little: docs/solver.md); it damps the fluid's
-  /// slow sloshing, which with the model's viscosity left the force residual of wrinkled tissue
-  /// states hovering about the tolerance for 10^5 steps, but it slows the creeping flow to the
-  /// equilibrium as much: judged at rest (RelaxationSettings::confirm_at_rest) it mostly costs
-  /// steps instead of saving them (docs/solver.md, "Confirmed at rest"). It lowers the viscous stable step
-  /// with it (0.125 h^2 rho0 / (mu factor), times the fluid inertia where that is set);
-  /// docs/solver.md has the measured trade (fold pattern included). 1, the model's viscosity, is the default.
+  /// Factor on the fluid's viscosity (A.11) alone while relaxing, in [min_fluid_damping,
+  /// max_fluid_damping]. At rest the viscosity vanishes, so the equilibrium's forces do not
+  /// depend on it (the continuity density's path memory does, a little: docs/solver.md).
+  /// Above 1 it damps the fluid's slow sloshing, which with the model's viscosity left the
+  /// force residual of wrinkled tissue states hovering about the tolerance for 10^5 steps, but
+  /// it slows the creeping flow to the equilibrium as much: judged at rest
+  /// (RelaxationSettings::confirm_at_rest) it mostly costs steps instead of saving them
+  /// (docs/solver.md, "Confirmed at rest"). Below 1 the fluid creeps to rest sooner: on the
+  /// predictor leapfrog (RelaxationSettings::integrator) 0.1 took the coarse apple study's
+  /// dried states in 4.02 times fewer steps. On the leapfrog the viscosity also holds the
+  /// density's growth ("The leapfrog's density"), and 0.1 cost steps there (docs/solver.md,
+  /// "The residual at rest, and the fluid's creep"). The viscous stable step follows it
+  /// (0.125 h^2 rho0 / (mu factor), times the fluid inertia where that is set). 1, the model's
+  /// viscosity, is the default.
   double fluid_damping = 1.0;
   /// Factor on the wall permeability L_p of A.18 while relaxing, in [1, max_permeability_factor],
   /// or 0 for automatic: each cell's factor then makes its osmosis step limit equal to the

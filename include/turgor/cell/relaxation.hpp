@@ -280,7 +280,7 @@ inline void validate(const RelaxationSettings& s) {
     detail::require_in_closed("fire.dt_start (/ stable dt)", s.fire.dt_start, s.fire.dt_min, s.fire.dt_max);
     detail::require_positive("fire.max_move (/ L0)", s.fire.max_move);
     detail::require_in_closed("fire.dissipation", s.fire.dissipation, 0.0, 1.0);
-    detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, 1.0, max_fluid_damping);
+    detail::require_in_closed("fire.fluid_damping", s.fire.fluid_damping, min_fluid_damping, max_fluid_damping);
     detail::require_in_closed("fire.fluid_inertia", s.fire.fluid_inertia, 1.0, max_fluid_inertia);
     if (!is_valid_permeability_factor(s.fire.permeability_factor))
       throw ParameterError("fire.permeability_factor", s.fire.permeability_factor,
@@ -444,7 +444,13 @@ class QuasiStaticScope {
 /// particles inflated to 0.5 % less area with the viscosity x 5 and 0.9 % less with x 20, at the
 /// same mean pressure, where the model's lies 0.7 % below the analytic round cell; in the
 /// tissue at 96 the automatic permeability factor took 0.9 % more off (docs/solver.md).
+/// With the quasi-static solver the integrator goes back to `automatic` (FIRE on the system's
+/// own leapfrog): FIRE on the predictor leapfrog took 1.15 to 1.8 times the leapfrog's steps
+/// in the fresh inflation of each of the four materials' coarse tissues, while it cut the dried
+/// states' (docs/solver.md, "The residual at rest, and the fluid's creep"). The dynamic
+/// solver keeps the integrator it was given.
 [[nodiscard]] inline RelaxationSettings fresh_inflation_settings(RelaxationSettings s) {
+  if (s.solver == RelaxationSolver::quasi_static) s.integrator = TimeIntegrator::automatic;
   s.wall_inertia = 0.0;
   s.fire.fluid_damping = 1.0;
   s.fire.fluid_inertia = 1.0;

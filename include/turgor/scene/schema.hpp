@@ -231,8 +231,9 @@ inline constexpr std::array<Field<RelaxationSection>, 11> relaxation_fields{{
      .range = range::positive(), .meaning = "KE / (P_T0 A_hex Z0) that counts as converged",
      .scene = {"kinetic_energy_tolerance"}},
     {.name = "fluid_damping", .member = &RelaxationSection::fluid_damping,
-     .range = range::closed(1.0, max_fluid_damping),
-     .meaning = "quasi-static dried states only: factor on the fluid's viscosity while relaxing (vanishes at rest; 1 = the model's; docs/solver.md)",
+     .range = range::closed(min_fluid_damping, max_fluid_damping),
+     .meaning = "quasi-static dried states only: factor on the fluid's viscosity while relaxing (vanishes at rest; 1 = the model's; "
+                "below 1 with integrator = predictor_leapfrog the fluid creeps to rest sooner; docs/solver.md)",
      .scene = {"fluid_damping"}},
     {.name = "permeability_factor", .member = &RelaxationSection::permeability_factor,
      .range = {0.0, max_permeability_factor, false, false, permeability_factor_rule},
