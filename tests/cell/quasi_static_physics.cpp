@@ -250,6 +250,35 @@ TEST_CASE("quasi-static settings are refused by name") {
   CHECK_THROWS_WITH_AS((void)turgor::relax(c, s), doctest::Contains("fixed_dt"), turgor::ParameterError);
 }
 
+/// The taut dried state at X/X0 = 0.6 relaxed twice with `s`: with the model's viscosity and
+/// with it x `factor` while relaxing (FireSettings::fluid_damping). Checks what must not depend
+/// on the factor: both converge (at rest), the area to 1e-3 in A/A0, the pressure to the bound
+/// the x 5 test below explains, the water, and that the factor is undone afterwards.
+struct TautPair {
+  turgor::Cell model, factor;
+  turgor::RelaxationReport model_report, factor_report;
+};
+TautPair relax_taut_pair(turgor::RelaxationSettings s, double factor) {
+  const turgor::WaterContentDrying method{};
+  TautPair p{fresh_cell(), fresh_cell(), {}, {}};
+  turgor::prepare_dried_state(p.model, 0.6, method);
+  turgor::prepare_dried_state(p.factor, 0.6, method);
+  p.model_report = turgor::relax(p.model, s);
+  s.fire.fluid_damping = factor;
+  p.factor_report = turgor::relax(p.factor, s);
+  REQUIRE(p.model_report.converged());
+  REQUIRE(p.factor_report.converged());
+  INFO("x1: A/A0 " << area_ratio(p.model) << " P " << p.model.mean_pressure() << " steps " << p.model_report.steps
+                   << "; x" << factor << ": A/A0 " << area_ratio(p.factor) << " P " << p.factor.mean_pressure()
+                   << " steps " << p.factor_report.steps);
+  CHECK(std::abs(area_ratio(p.factor) - area_ratio(p.model)) < 1e-3);
+  CHECK(std::abs(p.factor.mean_pressure() - p.model.mean_pressure()) < 1e-2 * p.model.parameters().turgor);
+  CHECK(p.factor_report.static_residuals.force < s.force_tolerance);  // judged at rest
+  CHECK(p.factor.fluid_damping() == 1.0);
+  CHECK(p.factor.total_fluid_mass() == doctest::Approx(p.model.total_fluid_mass()).epsilon(1e-4));
+  return p;
+}
+
 TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium does not; the scope is undone") {
   turgor::Cell c = fresh_cell();
   const double viscous = c.time_step_limits().viscous;
@@ -270,29 +299,13 @@ TEST_CASE("fluid damping: the viscous step follows the factor, the equilibrium d
   // A/A0 7e-6 apart (before the check at rest x 5 stopped at -0.78 kPa, in a flow). So the
   // factor is not free in the pressure of a slack cell; the bound below is that measured
   // offset's, 6.5e-3 P_T0, rounded up (docs/solver.md).
-  const turgor::WaterContentDrying method{};
-  turgor::Cell q1 = fresh_cell();
-  turgor::Cell q5 = fresh_cell();
-  turgor::prepare_dried_state(q1, 0.6, method);
-  turgor::prepare_dried_state(q5, 0.6, method);
-  turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
-  const auto r1 = turgor::relax(q1, s);
-  s.fire.fluid_damping = 5.0;
-  const auto r5 = turgor::relax(q5, s);
-  REQUIRE(r1.converged());
-  REQUIRE(r5.converged());
-  INFO("x1: A/A0 " << area_ratio(q1) << " P " << q1.mean_pressure() << " steps " << r1.steps << "; x5: A/A0 "
-                   << area_ratio(q5) << " P " << q5.mean_pressure() << " steps " << r5.steps);
-  CHECK(std::abs(area_ratio(q5) - area_ratio(q1)) < 1e-3);
-  CHECK(std::abs(q5.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
+  const TautPair p = relax_taut_pair(settings(turgor::RelaxationSolver::quasi_static), 5.0);
   // Judged at rest (RelaxationSettings::confirm_at_rest), the more viscous fluid creeps to
   // its equilibrium more slowly: measured 171,800 steps against 44,300 (164,800 against
   // 44,250 before version 0.14 relaxed the fresh cell on the predictor leapfrog). Before the
   // check at rest, x 5 stopped earlier with the flow unfinished. A cost, not a property, so
   // it is reported, not checked.
-  MESSAGE("steps: x 1 " << r1.steps << ", x 5 " << r5.steps);
-  CHECK(q5.fluid_damping() == 1.0);
-  CHECK(q5.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+  MESSAGE("steps: x 1 " << p.model_report.steps << ", x 5 " << p.factor_report.steps);
 }
 
 TEST_CASE("fluid damping below 1 on the predictor leapfrog: the same taut equilibrium; the scope is undone") {
@@ -302,26 +315,11 @@ TEST_CASE("fluid damping below 1 on the predictor leapfrog: the same taut equili
   // must be those of the model's viscosity on the same integrator, to the bounds of the x 5
   // test above. On the leapfrog a lower viscosity is allowed too, but there it holds the
   // density's growth (docs/solver.md, "The leapfrog's density"), so it is not tested here.
-  const turgor::WaterContentDrying method{};
-  turgor::Cell q1 = fresh_cell();
-  turgor::Cell q01 = fresh_cell();
-  turgor::prepare_dried_state(q1, 0.6, method);
-  turgor::prepare_dried_state(q01, 0.6, method);
   turgor::RelaxationSettings s = settings(turgor::RelaxationSolver::quasi_static);
   s.integrator = turgor::TimeIntegrator::predictor_leapfrog;
-  const auto r1 = turgor::relax(q1, s);
-  s.fire.fluid_damping = 0.1;
-  const auto r01 = turgor::relax(q01, s);
-  REQUIRE(r1.converged());
-  REQUIRE(r01.converged());
-  INFO("x1: A/A0 " << area_ratio(q1) << " P " << q1.mean_pressure() << " steps " << r1.steps << "; x0.1: A/A0 "
-                   << area_ratio(q01) << " P " << q01.mean_pressure() << " steps " << r01.steps);
-  CHECK(std::abs(area_ratio(q01) - area_ratio(q1)) < 1e-3);
-  CHECK(std::abs(q01.mean_pressure() - q1.mean_pressure()) < 1e-2 * q1.parameters().turgor);
-  CHECK(r01.static_residuals.force < s.force_tolerance);  // judged at rest, as every state
-  MESSAGE("steps on the predictor leapfrog: viscosity x 1 " << r1.steps << ", x 0.1 " << r01.steps);
-  CHECK(q01.fluid_damping() == 1.0);
-  CHECK(q01.total_fluid_mass() == doctest::Approx(q1.total_fluid_mass()).epsilon(1e-4));
+  const TautPair p = relax_taut_pair(s, 0.1);
+  MESSAGE("steps on the predictor leapfrog: viscosity x 1 " << p.model_report.steps << ", x 0.1 "
+                                                            << p.factor_report.steps);
 }
 
 TEST_CASE("fluid inertia: the forces and residuals as they were, the accelerations and the fluid's step limits follow it") {
