@@ -445,10 +445,11 @@ class QuasiStaticScope {
 /// same mean pressure, where the model's lies 0.7 % below the analytic round cell; in the
 /// tissue at 96 the automatic permeability factor took 0.9 % more off (docs/solver.md).
 /// With the quasi-static solver the integrator goes back to `automatic` (FIRE on the system's
-/// own leapfrog): FIRE on the predictor leapfrog took 1.15 to 1.8 times the leapfrog's steps
-/// in the fresh inflation of each of the four materials' coarse tissues, while it cut the dried
-/// states' (docs/solver.md, "The residual at rest, and the fluid's creep"). The dynamic
-/// solver keeps the integrator it was given.
+/// own leapfrog): on the predictor leapfrog the fresh inflation took 1.15 to 1.8 times the
+/// leapfrog's steps in each of the four materials' coarse tissues (in grape and potato FIRE
+/// used its 200,000-step budget either way, and the difference is in the dynamic fallback,
+/// which keeps the integrator), while it cut the dried states' (docs/solver.md, "The residual
+/// at rest, and the fluid's creep"). The dynamic solver keeps the integrator it was given.
 [[nodiscard]] inline RelaxationSettings fresh_inflation_settings(RelaxationSettings s) {
   if (s.solver == RelaxationSolver::quasi_static) s.integrator = TimeIntegrator::automatic;
   s.wall_inertia = 0.0;

@@ -40,8 +40,8 @@ namespace turgor {
 inline constexpr double max_fluid_damping = 1000.0;
 /// Smallest such factor. Below 1 the viscosity is lowered while relaxing, which speeds the
 /// fluid's creeping flow to rest; with the predictor leapfrog 0.1 is the measured choice, and
-/// at 0.01 the fluid's sloshing was left so undamped that the kinetic-energy tolerance took
-/// longer to reach (docs/solver.md, "The residual at rest, and the fluid's creep").
+/// at 0.01 the one state tried settled more slowly than at 0.1 (139,950 steps against 59,000;
+/// the cause was not looked into: docs/solver.md, "The residual at rest, and the fluid's creep").
 inline constexpr double min_fluid_damping = 0.01;
 
 /// Largest factor on the fluid particles' inertia while the quasi-static solver relaxes
