@@ -122,9 +122,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1e-1))->capture_default_str();
   auto* o_fd = app.add_option("--fluid-damping", opt.fluid_damping,
                               "factor on the fluid's viscosity while the quasi-static solver relaxes a dried "
-                              "state (1 = the model's; above 1 it mostly costs steps; 0.1 with a scene's "
-                              "[relaxation] integrator = \"predictor_leapfrog\": the coarse apple study's dried states "
-                              "in 4.02x fewer steps: docs/solver.md)")
+                              "state (1 = the model's; above 1 it mostly costs steps; the default 0.1, on the default "
+                              "predictor leapfrog, took the coarse apple study's dried states in 4.02x fewer steps "
+                              "than 1 on the leapfrog: docs/solver.md)")
       ->check(CLI::Range(turgor::min_fluid_damping, turgor::max_fluid_damping))->capture_default_str();
   auto* o_fi = app.add_option("--fluid-inertia", opt.fluid_inertia,
                               "factor on the fluid particles' inertia (not their mass or any force) while the "

@@ -234,7 +234,7 @@ TEST_CASE("the dynamic solver settles a dried cell at K = 60 MPa with the predic
   REQUIRE(rf.converged());
   REQUIRE(rp.converged());
   CHECK(rp.integrator == turgor::TimeIntegrator::predictor_leapfrog);
-  CHECK(rf.integrator == turgor::TimeIntegrator::leapfrog);
+  CHECK(rf.integrator == turgor::TimeIntegrator::predictor_leapfrog);  // the programs' FIRE
   const double a0 = fire.fresh().area;
   const double af = fire.shape().area / a0, ap = predicted.shape().area / a0;
   const double p0 = fresh_cell().shape().perimeter;

@@ -195,8 +195,13 @@ fractions = [1.0, 0.5, 0.0]
   CHECK(sc::relaxation_settings(sc::Scene{}).fire.fluid_inertia == 1.0);  // off by default
   CHECK(s.relaxation.integrator == turgor::TimeIntegrator::predictor_leapfrog);
   CHECK(sc::relaxation_settings(s).integrator == turgor::TimeIntegrator::predictor_leapfrog);
-  CHECK(sc::relaxation_settings(sc::Scene{}).integrator == turgor::TimeIntegrator::automatic);
-  CHECK(turgor::resolved_integrator(sc::relaxation_settings(sc::Scene{})) == turgor::TimeIntegrator::leapfrog);
+  // The programs' default (quasi_static_settings()): FIRE on the predictor leapfrog with the
+  // viscosity x 0.1 in dried states, the leapfrog and the model's viscosity in the fresh inflation.
+  CHECK(sc::relaxation_settings(sc::Scene{}).integrator == turgor::TimeIntegrator::predictor_leapfrog);
+  CHECK(sc::relaxation_settings(sc::Scene{}).fire.fluid_damping == 0.1);
+  CHECK(turgor::resolved_integrator(turgor::fresh_inflation_settings(sc::relaxation_settings(sc::Scene{}))) ==
+        turgor::TimeIntegrator::leapfrog);
+  CHECK(turgor::fresh_inflation_settings(sc::relaxation_settings(sc::Scene{})).fire.fluid_damping == 1.0);
   CHECK_FALSE(s.cell.osmosis_per_particle);
   CHECK(s.cell.contraction_ratio == 0.123456789012345);
   CHECK(s.layout.kind == sc::LayoutKind::positions);

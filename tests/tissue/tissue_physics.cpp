@@ -109,16 +109,22 @@ TEST_CASE("a valve-limited tissue state: the automatic permeability factor reach
   turgor::WaterContentDrying method{};
   method.turgor_exponent = 4.0;
   const double x = 0.8;
-  const auto dried = [&](double factor, turgor::RelaxationReport& rep) {
+  // On the leapfrog with the model's viscosity: on the programs' predictor leapfrog the first
+  // transient lets a little more water out of one cell (the second half of this test).
+  const auto dried = [&](double factor, turgor::RelaxationReport& rep, bool programs_step = false) {
     turgor::Tissue t = fresh;
     t.prepare_dried_state(x, turgor::CaseHardeningProfile{{1.0}}, method);
     turgor::RelaxationSettings s = turgor::quasi_static_settings();
+    if (!programs_step) {
+      s.integrator = turgor::TimeIntegrator::leapfrog;
+      s.fire.fluid_damping = 1.0;
+    }
     s.force_tolerance = s.pressure_tolerance = 1e-4;  // the comparison, not the tolerance
     s.fire.permeability_factor = factor;
     rep = turgor::relax(t, s);
     return t;
   };
-  turgor::RelaxationReport r1{}, ra{};
+  turgor::RelaxationReport r1{}, ra{}, rp{};
   const turgor::Tissue t1 = dried(1.0, r1);
   const turgor::Tissue ta = dried(0.0, ra);
   REQUIRE(r1.converged());
@@ -141,5 +147,24 @@ TEST_CASE("a valve-limited tissue state: the automatic permeability factor reach
     CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(2e-4));
     CHECK(std::abs(a.polygon_area()) == turgor::test::approx(std::abs(b.polygon_area())).epsilon(2e-4));
     CHECK(a.permeability_factor() == 1.0);  // the scope took its factor off every cell
+  }
+  // The programs' settings (FIRE on the predictor leapfrog, viscosity x 0.1, the automatic
+  // factor). A one-way valve keeps what it let out, so a transient that overshoots ends below
+  // P_T(x), never above it. Measured: one cell of the three 4.4e-3 P_T0 below with 2e-4 less
+  // water than on the leapfrog (3.8e-3 on the predictor with the model's viscosity too: it is
+  // the step, not the viscosity), the others within 4e-4. In the coarse apple study the
+  // uniform 0.8 tissue's mean pressure then lies between the leapfrog's and the dynamic
+  // solver's (docs/solver.md, "The programs' default").
+  const turgor::Tissue programs = dried(0.0, rp, true);
+  REQUIRE(rp.converged());
+  MESSAGE("the programs' settings: " << rp.steps << " steps");
+  for (std::size_t c = 0; c < programs.size(); ++c) {
+    const auto& a = programs.cell(c);
+    const auto& b = t1.cell(c);
+    INFO("cell " << c << ": P " << a.mean_pressure() << " / " << b.mean_pressure() << " Pa (P_T " << p_t
+                 << "), M " << a.total_fluid_mass() << " / " << b.total_fluid_mass());
+    CHECK(a.mean_pressure() - p_t < 2e-3 * p.turgor);   // never above: the valve would be open
+    CHECK(p_t - a.mean_pressure() < 6e-3 * p.turgor);   // what the overshoot let out
+    CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(5e-4));
   }
 }

@@ -249,7 +249,8 @@ struct FireSettings {
   /// density's growth ("The leapfrog's density"), and 0.1 cost steps there (docs/solver.md,
   /// "The residual at rest, and the fluid's creep"). The viscous stable step follows it
   /// (0.125 h^2 rho0 / (mu factor), times the fluid inertia where that is set). 1, the model's
-  /// viscosity, is the default.
+  /// viscosity, is FireSettings{}'s; the programs' quasi_static_settings() take 0.1 on the
+  /// predictor leapfrog.
   double fluid_damping = 1.0;
   /// Factor on the wall permeability L_p of A.18 while relaxing, in [1, max_permeability_factor],
   /// or 0 for automatic: each cell's factor then makes its osmosis step limit equal to the

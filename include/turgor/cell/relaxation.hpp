@@ -422,12 +422,18 @@ class QuasiStaticScope {
 
 /// The programs' settings (docs/solver.md): the quasi-static solver with the residual
 /// criterion, force and pressure tolerances 1e-3, checked every 50 steps (a check costs one
-/// pass over the particles). FIRE as FireSettings{} has it: the fluid damping and the
-/// permeability factor stay options (docs/solver.md, "Why the two factors stay options"; judged
-/// at rest the fluid damping saves no steps, "Confirmed at rest").
+/// pass over the particles). FIRE steps the predictor leapfrog with the fluid's viscosity
+/// x 0.1 (FireSettings::fluid_damping): the fluid's creep to rest, which held the long dried
+/// states at the check at rest, ends sooner, and the coarse studies' dried states took 1.9 to
+/// 4.0 times fewer steps, apple's uniform path at 96 wall particles 8.4 times (docs/solver.md,
+/// "The residual at rest, and the fluid's creep"; version 0.16). The fresh inflation goes back
+/// to the leapfrog and the model's viscosity (fresh_inflation_settings()). The permeability
+/// factor stays an option (docs/solver.md, "Why the two factors stay options").
 [[nodiscard]] inline RelaxationSettings quasi_static_settings() {
   RelaxationSettings s;
   s.solver = RelaxationSolver::quasi_static;
+  s.integrator = TimeIntegrator::predictor_leapfrog;
+  s.fire.fluid_damping = 0.1;
   s.force_tolerance = 1e-3;
   s.pressure_tolerance = 1e-3;
   s.check_interval = 50;

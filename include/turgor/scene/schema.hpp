@@ -125,7 +125,8 @@ struct LayoutSection {
 struct RelaxationSection {
   /// The solver of every equilibrium state: quasi-static (FIRE) by default in every program.
   RelaxationSolver solver = quasi_static_settings().solver;
-  /// The step of either solver (RelaxationSettings::integrator): automatic by default.
+  /// The step of either solver (RelaxationSettings::integrator): the predictor leapfrog by
+  /// default (quasi_static_settings()).
   TimeIntegrator integrator = quasi_static_settings().integrator;
   std::int64_t max_steps = static_cast<std::int64_t>(RelaxationSettings{}.max_steps);
   std::int64_t kinetic_damping = 0;  ///< steps between kinetic-damping samples; 0 = off (dynamic only)
@@ -233,7 +234,7 @@ inline constexpr std::array<Field<RelaxationSection>, 11> relaxation_fields{{
     {.name = "fluid_damping", .member = &RelaxationSection::fluid_damping,
      .range = range::closed(min_fluid_damping, max_fluid_damping),
      .meaning = "quasi-static dried states only: factor on the fluid's viscosity while relaxing (vanishes at rest; 1 = the model's; "
-                "below 1 with integrator = predictor_leapfrog the fluid creeps to rest sooner; docs/solver.md)",
+                "below 1 with integrator = predictor_leapfrog, the default, the fluid creeps to rest sooner; docs/solver.md)",
      .scene = {"fluid_damping"}},
     {.name = "permeability_factor", .member = &RelaxationSection::permeability_factor,
      .range = {0.0, max_permeability_factor, false, false, permeability_factor_rule},
@@ -297,9 +298,11 @@ inline constexpr std::array<KeyDoc, 14> other_keys{{
     {"relaxation", "solver", "string",
      "quasi_static (FIRE, default) | dynamic (time-accurate, with kinetic damping)"},
     {"relaxation", "integrator", "string",
-     "the step: automatic (default: predictor_leapfrog for the dynamic solver, leapfrog for FIRE) | leapfrog | predictor_leapfrog",
+     "the step: predictor_leapfrog (default) | leapfrog | automatic (predictor_leapfrog for the dynamic solver, leapfrog for FIRE)",
      "The leapfrog is forward Euler for the density and the velocity of an acoustic mode; the dynamic solver settles "
-     "dried cells at 60 MPa only with the predictor leapfrog, which FIRE can use too (docs/solver.md, \"The leapfrog's density\")"},
+     "dried cells at 60 MPa only with the predictor leapfrog, on which FIRE with fluid_damping = 0.1 settles dried states "
+     "in fewer steps (docs/solver.md, \"The residual at rest, and the fluid's creep\"). The fresh inflation of the "
+     "quasi-static solver always steps the leapfrog"},
     {"layout", "kind", "string",
      "paper (the 23-cell tissue) | block (rows x columns) | positions (the list below)"},
     {"layout", "rows", "integer", "block only: rows, [1, 1000]", "At most 10000 cells"},
