@@ -23,6 +23,11 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "uninterrupted run exited $rc, expected 2 (unconverged at the step cap); log: $(tail -n 5 "$work/whole.log")"
+# The programs' steps (quasi_static_settings, fresh_inflation_settings): the fresh inflation on
+# the leapfrog, every dried state on the predictor leapfrog, as relaxations.csv records them.
+steps=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "integrator") c = i; next }
+                 { print ($1 ~ / fresh$/ ? "fresh" : "dried") "=" $c }' "$work/whole/relaxations.csv" | sort | uniq -c | tr -s ' ' | tr '\n' ';')
+[ "$steps" = " 2 dried=predictor_leapfrog; 1 fresh=leapfrog;" ] || fail "relaxations.csv integrators: '$steps'"
 
 "$exe" "${args[@]}" --out "$work/cut" 2> "$work/cut.log" &
 pid=$!
