@@ -60,10 +60,18 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
   tp::DryingProtocol protocol;  // no checkpoints: a single cell takes minutes
   protocol.on_relax = [&](const std::string&) {
     const turgor::TimeStepLimits lim = cell.time_step_limits();
+    // The step this state is relaxed with: the fresh inflation's leapfrog, or the dried states'
+    // (the predictor leapfrog by default, whose damping and decay limits are halved). The
+    // limits are the model's, before a relaxation scope changes the viscosity or the masses.
+    const turgor::TimeIntegrator step = turgor::resolved_integrator(
+        x == 1.0 ? turgor::fresh_inflation_settings(settings) : settings);
+    const bool predictor = step == turgor::TimeIntegrator::predictor_leapfrog;
     std::fprintf(stderr,
-                 "X/X0 = %.2f: stable dt %.3f ns set by %s (acoustic %.2f, viscous %.1f, wall spring %.2f, "
+                 "X/X0 = %.2f: stable dt %.3f ns (%s) set by %s (acoustic %.2f, viscous %.1f, wall spring %.2f, "
                  "dashpot %.2f, contact %.2f, osmosis %.3g ns)\n",
-                 x, lim.stable() * 1e9, std::string(lim.limiting()).c_str(), lim.acoustic * 1e9, lim.viscous * 1e9,
+                 x, (predictor ? lim.stable_for_predictor() : lim.stable()) * 1e9, std::string(turgor::name(step)).c_str(),
+                 std::string(predictor ? lim.limiting_for_predictor() : lim.limiting()).c_str(), lim.acoustic * 1e9,
+                 lim.viscous * 1e9,
                  lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9, lim.osmosis * 1e9);
   };
   std::vector<tp::CellStateRow> rows;

@@ -128,3 +128,22 @@ TEST_CASE("force limit: the 192-particle apple cell starts at the stable dt (it 
   CHECK(turgor::relax(cell, s).status == turgor::RelaxationStatus::step_cap);
   CHECK(cell.density_error() < s.max_density_error);
 }
+
+TEST_CASE("the predictor's stable step halves the damping and decay limits, and names the one that binds") {
+  turgor::TimeStepLimits t;
+  t.acoustic = 1.0e-9;
+  t.viscous = 1.5e-9;  // binds only once halved
+  t.wall_spring = 1.2e-9;
+  CHECK(t.stable() == 1.0e-9);
+  CHECK(t.limiting() == std::string("acoustic"));
+  CHECK(t.stable_for_predictor() == 0.75e-9);
+  CHECK(t.limiting_for_predictor() == std::string("viscous"));
+  t.dashpot = 0.9e-9;  // binds in both
+  CHECK(t.limiting() == std::string("dashpot"));
+  CHECK(t.stable_for_predictor() == 0.45e-9);
+  CHECK(t.limiting_for_predictor() == std::string("dashpot"));
+  t.dashpot = t.viscous = INFINITY;
+  t.osmosis = 1.8e-9;
+  CHECK(t.limiting() == std::string("acoustic"));
+  CHECK(t.limiting_for_predictor() == std::string("osmosis"));
+}

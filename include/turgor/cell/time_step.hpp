@@ -105,13 +105,17 @@ struct TimeStepLimits {
     return std::min({acoustic, f * viscous, wall_spring, f * dashpot, contact, f * osmosis, force});
   }
   /// Name of the term that sets the stable step.
-  [[nodiscard]] std::string_view limiting() const noexcept {
-    const double s = stable();
-    if (s == dashpot) return "dashpot";
+  [[nodiscard]] std::string_view limiting() const noexcept { return limiting_with_damping_scaled(1.0); }
+  /// Name of the term that sets stable_for_predictor().
+  [[nodiscard]] std::string_view limiting_for_predictor() const noexcept { return limiting_with_damping_scaled(0.5); }
+  /// Name of the term that sets stable_with_damping_scaled(f).
+  [[nodiscard]] std::string_view limiting_with_damping_scaled(double f) const noexcept {
+    const double s = stable_with_damping_scaled(f);
+    if (s == f * dashpot) return "dashpot";
     if (s == wall_spring) return "wall_spring";
     if (s == acoustic) return "acoustic";
     if (s == contact) return "contact";
-    if (s == osmosis) return "osmosis";
+    if (s == f * osmosis) return "osmosis";
     if (s == force) return "force";
     return "viscous";
   }
