@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   auto* o_method = app.add_option("--method", opt.method, "drying method")
       ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
   auto* o_relax = app.add_option("--relaxation", opt.relaxation,
-                                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (leapfrog)")
+                                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (time-accurate, predictor leapfrog)")
       ->check(CLI::IsMember({"quasi_static", "dynamic"}))->capture_default_str();
   auto* o_steps = app.add_option("--max-steps", opt.max_steps, "step cap per state")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))->capture_default_str();

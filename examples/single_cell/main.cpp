@@ -80,9 +80,12 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
   const auto record = [&](const tp::StateOutcome& o) {
     if (!o.converged()) std::fprintf(stderr, "  %s\n", o.message.c_str());
     all_converged = all_converged && o.converged();
-    // At a step cap the table's dt is the stable step at the cap (as it always was).
-    const double dt = o.converged() ? o.report.dt : cell.time_step_limits().stable();
-    const std::string limiting(cell.time_step_limits().limiting());  // before L0' is set
+    // At a step cap the table's dt is the stable step at the cap of the state's own step
+    // (the predictor leapfrog's halves the damping and decay limits).
+    const bool predictor = o.report.integrator == turgor::TimeIntegrator::predictor_leapfrog;
+    const turgor::TimeStepLimits lim = cell.time_step_limits();  // before L0' is set
+    const double dt = o.converged() ? o.report.dt : predictor ? lim.stable_for_predictor() : lim.stable();
+    const std::string limiting(predictor ? lim.limiting_for_predictor() : lim.limiting());
     if (x == 1.0) cell.set_fresh_reference();
     rows.push_back(tp::measure_cell_state(cell, x, o.steps, o.converged(), dt, o.seconds, method.mass_rule,
                                           limiting));
@@ -129,7 +132,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"water_content", "osmotic", "fixed_mass"}))->capture_default_str();
   CLI::Option* o_out = app.add_option("--out", out, "output directory")->capture_default_str();
   CLI::Option* o_relax = app.add_option("--relaxation", relaxation,
-                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (leapfrog)")
+                 "equilibrium solver of every state: quasi_static (FIRE) or dynamic (time-accurate, predictor leapfrog)")
       ->check(CLI::IsMember({"quasi_static", "dynamic"}))->capture_default_str();
   CLI::Option* o_ftol = app.add_option("--force-tolerance", force_tolerance,
                  "rms net force per particle / (P_T0 Z0 L0) that counts as converged (0: area drift, dynamic only)")

@@ -138,9 +138,13 @@ turgor::materials::Material material_for(const Config& c) {
 
 turgor::RelaxationSettings settings_for(const Config& c, std::size_t max_steps) {
   // The programs' relaxation (scene::relaxation_settings): the residual criterion for both
-  // solvers, every tolerance scaled together.
+  // solvers, every tolerance scaled together, and the programs' step and viscosity while FIRE
+  // relaxes a dried state (quasi_static_settings(): the predictor leapfrog, x 0.1; the fresh
+  // inflation goes back to the leapfrog). Unlike the programs, no FIRE fallback in the fresh state.
   turgor::RelaxationSettings s;
   s.solver = c.relaxation;
+  s.integrator = turgor::quasi_static_settings().integrator;
+  s.fire.fluid_damping = turgor::quasi_static_settings().fire.fluid_damping;
   s.max_steps = max_steps;
   s.force_tolerance = 1e-3 * c.tolerance_scale;
   s.pressure_tolerance *= c.tolerance_scale;

@@ -220,9 +220,10 @@ TEST_CASE("the fluid-wall attraction x0.1 moves A/A0 and P/P0 at X/X0 = 0.3 by <
 // density with the rate the last evaluation took at the half-kicked velocity: for the density
 // and the velocity of an acoustic mode that is forward Euler, which grows at any step
 // (tests/integrators/leapfrog.cpp), and in a dried cell the viscosity and the density
-// diffusion no longer hold it. The predictor leapfrog, which the dynamic solver takes by
-// default (RelaxationSettings::integrator = automatic), settles the taut X/X0 = 0.8 state at
-// FIRE's equilibrium (docs/solver.md, "The leapfrog's density").
+// diffusion no longer hold it. The predictor leapfrog, which the dynamic solver takes (the
+// programs' settings name it; RelaxationSettings{}'s `automatic` resolves to it, as
+// tests/cell/quasi_static_physics.cpp checks), settles the taut X/X0 = 0.8 state at FIRE's
+// equilibrium (docs/solver.md, "The leapfrog's density"), FIRE here on the programs' predictor.
 TEST_CASE("the dynamic solver settles a dried cell at K = 60 MPa with the predictor leapfrog, not with the leapfrog") {
   const turgor::WaterContentDrying method{};
   turgor::Cell fire = fresh_cell(), predicted = fresh_cell(), plain = fresh_cell();

@@ -99,7 +99,8 @@ TEST_CASE("one cell in humid air: the coupled run against the linear transport s
     CHECK(err <= 0.01);
   }
   // (2) The mechanics against the round-cell oracle (tests/support/round_cell_oracle.hpp): the
-  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0291 here
+  // coupled run's secant over the oracle's tangent at the fresh state, measured 1.0295 here
+  // with the programs' settings of version 0.16 (1.0291 with FIRE on the leapfrog)
   // (capacity_check: 1.0294 at 1e-4, 1.0308 at 1e-5; before the check at rest 1.0215 at 1e-5,
   // its equilibria still moving; the oracle's own secant over this range is 0.4 % below its
   // tangent). The fresh state's own tolerance matters: inflated to 1e-3 only, the same run

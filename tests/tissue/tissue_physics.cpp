@@ -156,15 +156,17 @@ TEST_CASE("a valve-limited tissue state: the automatic permeability factor reach
   // uniform 0.8 tissue's mean pressure then lies between the leapfrog's and the dynamic
   // solver's (docs/solver.md, "The programs' default").
   const turgor::Tissue programs = dried(0.0, rp, true);
+  // Converged: the pressure balance, max(0, P - P_T(x)) / P_T0, is below the tolerance of
+  // 1e-4 in every cell, so none ends above P_T(x) (where the valve would be open).
   REQUIRE(rp.converged());
+  CHECK(rp.integrator == turgor::TimeIntegrator::predictor_leapfrog);
   MESSAGE("the programs' settings: " << rp.steps << " steps");
   for (std::size_t c = 0; c < programs.size(); ++c) {
     const auto& a = programs.cell(c);
     const auto& b = t1.cell(c);
     INFO("cell " << c << ": P " << a.mean_pressure() << " / " << b.mean_pressure() << " Pa (P_T " << p_t
                  << "), M " << a.total_fluid_mass() << " / " << b.total_fluid_mass());
-    CHECK(a.mean_pressure() - p_t < 2e-3 * p.turgor);   // never above: the valve would be open
-    CHECK(p_t - a.mean_pressure() < 6e-3 * p.turgor);   // what the overshoot let out
+    CHECK(p_t - a.mean_pressure() < 6e-3 * p.turgor);  // what the overshoot let out
     CHECK(a.total_fluid_mass() == turgor::test::approx(b.total_fluid_mass()).epsilon(5e-4));
   }
 }

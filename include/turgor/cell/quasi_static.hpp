@@ -19,7 +19,8 @@
 ///    spread of the fluid particles' pressures about their cell's mean (EquilibriumResiduals).
 ///
 /// **FIRE** (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006; the parameters of FIRE 2.0,
-/// Guenole et al., Comput. Mater. Sci. 175, 109584, 2020), on the system's own leapfrog step.
+/// Guenole et al., Comput. Mater. Sci. 175, 109584, 2020), on the step RelaxationSettings::integrator
+/// names (the system's own leapfrog, or the predictor leapfrog of the programs' dried states).
 /// Before each step, with P = sum_i m_i v_i . a_i the power of the forces (with a heavier fluid,
 /// FireSettings::fluid_inertia, the fluid's share of it is its power over the factor):
 ///  - P > 0: the velocity turns toward the force, v <- (1 - alpha) v + alpha |v| a / |a|

@@ -3,7 +3,8 @@
 /// Relaxation of a cell or tissue to the equilibrium of its current state, by one of two
 /// solvers (`RelaxationSettings::solver`, docs/solver.md): `dynamic`, the time-accurate step
 /// (PredictorLeapfrog, `RelaxationSettings::integrator`) with optional kinetic damping, or
-/// `quasi_static`, FIRE on the system's own step (cell/quasi_static.hpp). A quasi-static relaxation may hand a state FIRE has not settled
+/// `quasi_static`, FIRE on the system's own step or the predictor leapfrog (cell/quasi_static.hpp;
+/// the programs' dried states take the latter, quasi_static_settings()). A quasi-static relaxation may hand a state FIRE has not settled
 /// within `fire.steps_before_fallback` steps to the dynamic solver for the rest
 /// (FireSettings::steps_before_fallback; the programs do so in the fresh inflation only).
 ///
