@@ -65,13 +65,11 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
     // limits are the model's, before a relaxation scope changes the viscosity or the masses.
     const turgor::TimeIntegrator step = turgor::resolved_integrator(
         x == 1.0 ? turgor::fresh_inflation_settings(settings) : settings);
-    const bool predictor = step == turgor::TimeIntegrator::predictor_leapfrog;
     std::fprintf(stderr,
                  "X/X0 = %.2f: stable dt %.3f ns (%s) set by %s (acoustic %.2f, viscous %.1f, wall spring %.2f, "
                  "dashpot %.2f, contact %.2f, osmosis %.3g ns)\n",
-                 x, (predictor ? lim.stable_for_predictor() : lim.stable()) * 1e9, std::string(turgor::name(step)).c_str(),
-                 std::string(predictor ? lim.limiting_for_predictor() : lim.limiting()).c_str(), lim.acoustic * 1e9,
-                 lim.viscous * 1e9,
+                 x, turgor::stable_step_for(lim, step) * 1e9, std::string(turgor::name(step)).c_str(),
+                 std::string(turgor::limiting_term_for(lim, step)).c_str(), lim.acoustic * 1e9, lim.viscous * 1e9,
                  lim.wall_spring * 1e9, lim.dashpot * 1e9, lim.contact * 1e9, lim.osmosis * 1e9);
   };
   std::vector<tp::CellStateRow> rows;
@@ -82,10 +80,9 @@ int run(const Method& reading, const turgor::scene::Scene& scene) {
     all_converged = all_converged && o.converged();
     // At a step cap the table's dt is the stable step at the cap of the state's own step
     // (the predictor leapfrog's halves the damping and decay limits).
-    const bool predictor = o.report.integrator == turgor::TimeIntegrator::predictor_leapfrog;
     const turgor::TimeStepLimits lim = cell.time_step_limits();  // before L0' is set
-    const double dt = o.converged() ? o.report.dt : predictor ? lim.stable_for_predictor() : lim.stable();
-    const std::string limiting(predictor ? lim.limiting_for_predictor() : lim.limiting());
+    const double dt = o.converged() ? o.report.dt : turgor::stable_step_for(lim, o.report.integrator);
+    const std::string limiting(turgor::limiting_term_for(lim, o.report.integrator));
     if (x == 1.0) cell.set_fresh_reference();
     rows.push_back(tp::measure_cell_state(cell, x, o.steps, o.converged(), dt, o.seconds, method.mass_rule,
                                           limiting));

@@ -474,6 +474,17 @@ class QuasiStaticScope {
   return s.solver == RelaxationSolver::dynamic ? TimeIntegrator::predictor_leapfrog : TimeIntegrator::leapfrog;
 }
 
+/// The stable step of limits `l` for integrator `i` (resolved; `automatic` counts as the
+/// leapfrog): the predictor leapfrog's halves the damping and decay limits
+/// (TimeStepLimits::stable_for_predictor).
+[[nodiscard]] inline double stable_step_for(const TimeStepLimits& l, TimeIntegrator i) noexcept {
+  return i == TimeIntegrator::predictor_leapfrog ? l.stable_for_predictor() : l.stable();
+}
+/// The name of the term that sets stable_step_for(l, i).
+[[nodiscard]] inline std::string_view limiting_term_for(const TimeStepLimits& l, TimeIntegrator i) noexcept {
+  return i == TimeIntegrator::predictor_leapfrog ? l.limiting_for_predictor() : l.limiting();
+}
+
 namespace detail {
 /// relax() with one solver throughout (no FIRE fallback).
 template <class CellT>
@@ -485,10 +496,7 @@ RelaxationReport relax_with_one_solver(CellT& cell, const RelaxationSettings& s,
   r.solver = s.solver;
   r.integrator = resolved_integrator(s);
   const bool predictor = r.integrator == TimeIntegrator::predictor_leapfrog;
-  const auto stable_step = [&] {
-    const TimeStepLimits l = cell.time_step_limits();
-    return predictor ? l.stable_for_predictor() : l.stable();
-  };
+  const auto stable_step = [&] { return stable_step_for(cell.time_step_limits(), r.integrator); };
   r.wall_inertia = quasi_static ? detail::wall_inertia_factor(s, cell.time_step_limits()) : 1.0;
   std::optional<detail::QuasiStaticScope<CellT>> scope;
   if (quasi_static) {
